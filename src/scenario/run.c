@@ -9,6 +9,7 @@
 #include "occusim/scenario.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -311,23 +312,68 @@ void occ_run_pulse_free(occ_run_pulse *p) {
   free(p);
 }
 
+/* The pulse's fields: every scenario field occ_scenario_pulse_config reads, with its key. The
+ * one list that the pulse's sharing (occ_run_pulse_fits, occ_scenario_key_changes_pulse) and
+ * settling's (settle_part, occ_scenario_key_before_event) read: a pulse key added to
+ * occ_scenario_pulse_config is added here. */
+typedef struct {
+  const char *key; /* the scenario key that sets the field */
+  size_t offset;   /* bytes, offsetof the field in occ_scenario */
+  size_t size;     /* bytes, the text field's size (0: a double) */
+} pulse_field;
+
+#define PULSE_TEXT(key, f) {key, offsetof(occ_scenario, f), sizeof(((occ_scenario *)0)->f)}
+#define PULSE_NUMBER(key, f) {key, offsetof(occ_scenario, f), 0}
+static const pulse_field PULSE_FIELDS[] = {
+    PULSE_TEXT("pulse.type", pulse_type),
+    PULSE_TEXT("pulse.file", pulse_file),
+    PULSE_NUMBER("pulse.delta_v_kmh", delta_v_kmh),
+    PULSE_NUMBER("pulse.impact_speed_kmh", impact_speed_kmh),
+    PULSE_NUMBER("pulse.duration_ms", pulse_ms),
+    PULSE_NUMBER("pulse.cfc_hz", pulse_cfc),
+    PULSE_NUMBER("pulse.braking_g", braking_g),
+    PULSE_NUMBER("pulse.braking_ms", braking_ms),
+};
+#undef PULSE_TEXT
+#undef PULSE_NUMBER
+enum { NPULSE_FIELDS = sizeof PULSE_FIELDS / sizeof PULSE_FIELDS[0] };
+
+static bool is_pulse_key(const char *key) {
+  for (size_t i = 0; i < NPULSE_FIELDS; ++i)
+    if (strcmp(key, PULSE_FIELDS[i].key) == 0) return true;
+  return false;
+}
+
+/* true when field f of a and b are equal (text: as strings; numbers: ==) */
+static bool pulse_field_equal(const pulse_field *f, const occ_scenario *a, const occ_scenario *b) {
+  const char *pa = (const char *)a + f->offset, *pb = (const char *)b + f->offset;
+  if (f->size) return strcmp(pa, pb) == 0;
+  double va, vb;
+  memcpy(&va, pa, sizeof va);
+  memcpy(&vb, pb, sizeof vb);
+  return va == vb;
+}
+
+/* field f of s set to zero bytes (text: the whole array; numbers: 0.0) */
+static void pulse_field_zero(const pulse_field *f, occ_scenario *s) {
+  memset((char *)s + f->offset, 0, f->size ? f->size : sizeof(double));
+}
+
 /* everything occ_scenario_pulse reads: occ_scenario_pulse_config's keys and the sampling */
 bool occ_run_pulse_fits(const occ_run_pulse *p, const occ_scenario *s) {
   const occ_scenario *k = &p->key;
-  return strcmp(k->pulse_type, s->pulse_type) == 0 && strcmp(k->pulse_file, s->pulse_file) == 0 &&
-         k->delta_v_kmh == s->delta_v_kmh && k->impact_speed_kmh == s->impact_speed_kmh &&
-         k->pulse_ms == s->pulse_ms && k->pulse_cfc == s->pulse_cfc &&
-         k->braking_g == s->braking_g && k->braking_ms == s->braking_ms &&
-         k->duration_ms == s->duration_ms && k->dt_ms == s->dt_ms;
+  for (size_t i = 0; i < NPULSE_FIELDS; ++i)
+    if (!pulse_field_equal(&PULSE_FIELDS[i], k, s)) return false;
+  return k->duration_ms == s->duration_ms && k->dt_ms == s->dt_ms;
 }
 
 bool occ_scenario_key_changes_pulse(const char *key) {
-  return strncmp(key, "pulse.", 6) == 0 || strcmp(key, "simulation.duration_ms") == 0 ||
+  return is_pulse_key(key) || strcmp(key, "simulation.duration_ms") == 0 ||
          strcmp(key, "simulation.dt_ms") == 0;
 }
 
 bool occ_scenario_key_before_event(const char *key) {
-  return !(strncmp(key, "restraint.", 10) == 0 || strncmp(key, "pulse.", 6) == 0 ||
+  return !(strncmp(key, "restraint.", 10) == 0 || is_pulse_key(key) ||
            strcmp(key, "simulation.duration_ms") == 0 ||
            strcmp(key, "simulation.output_ms") == 0);
 }
@@ -344,10 +390,7 @@ bool occ_scenario_key_before_event(const char *key) {
 static void settle_part(const occ_scenario *s, occ_scenario *k) {
   memcpy(k, s, sizeof *k);
   memset(k->source, 0, sizeof k->source);
-  memset(k->pulse_type, 0, sizeof k->pulse_type);
-  memset(k->pulse_file, 0, sizeof k->pulse_file);
-  k->delta_v_kmh = k->impact_speed_kmh = k->pulse_ms = k->pulse_cfc = 0;
-  k->braking_g = k->braking_ms = 0;
+  for (size_t i = 0; i < NPULSE_FIELDS; ++i) pulse_field_zero(&PULSE_FIELDS[i], k);
   k->duration_ms = k->output_ms = 0;
   k->restraint_belt = k->restraint_airbag = false;
   memset(&k->restraint, 0, sizeof k->restraint);

@@ -274,6 +274,24 @@ static void event_keys_are_the_ones_settling_ignores(void **state) {
   occ_settled_free(st);
 }
 
+/* every pulse.* key of the scenario is one of the pulse's fields (run.c's PULSE_FIELDS): it
+ * changes the pulse and does not act before the event */
+static void every_pulse_key_is_a_pulse_field(void **state) {
+  (void)state;
+  size_t n = 0;
+  for (const char *const *k = occ_scenario_keys(); *k; ++k) {
+    if (strncmp(*k, "pulse.", 6) != 0) continue;
+    ++n;
+    if (!occ_scenario_key_changes_pulse(*k)) print_error("key %s: not a pulse field\n", *k);
+    assert_true(occ_scenario_key_changes_pulse(*k));
+    assert_false(occ_scenario_key_before_event(*k));
+  }
+  assert_true(n >= 8);
+  assert_false(occ_scenario_key_changes_pulse("pulse.nonsense"));
+  assert_true(occ_scenario_key_changes_pulse("simulation.dt_ms"));
+  assert_false(occ_scenario_key_changes_pulse("simulation.output_ms"));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(selection_keeps_columns_and_summary),
@@ -281,6 +299,7 @@ int main(void) {
       cmocka_unit_test(shared_settling_braced_pre_pulse),
       cmocka_unit_test(unfit_parts_are_not_used),
       cmocka_unit_test(event_keys_are_the_ones_settling_ignores),
+      cmocka_unit_test(every_pulse_key_is_a_pulse_field),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
