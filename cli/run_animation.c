@@ -1,12 +1,14 @@
 /* The run's animation (cli/run_animation.h). The geometry is the library's, as the run's
  * figures draw it (src/occupant/draw.c, src/scenario/restraint_draw.c): body ellipses from
  * occ_model_ellipse_pose, surfaces from occ_model_surface_world at the recorded coordinates,
- * the belt path through its points, the bag's sagittal section scaled to its deployed share
- * (occ_restraint_snapshot). Everything is drawn in the drawing frame: x forward, z up, in
+ * the belt path through its points, the bag's dome section (occ_airbag_outline) scaled to its
+ * deployed share (occ_restraint_snapshot). Everything is drawn in the drawing frame: x forward, z up, in
  * metres, fixed to the vehicle. */
 #include "run_animation.h"
 
 #include "animation.h"
+
+#include "occusim/airbag.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -18,6 +20,8 @@
 static const double PLANE_BEHIND = 1.3, PLANE_AHEAD = 0.5; /* m */
 static const double SURFACE_WIDTH = 0.015;                 /* m, stroke of a surface segment */
 static const double BELT_WIDTH = 0.012;                    /* m, stroke of the belt path */
+/* points of the bag's front panel (occ_airbag_outline): 6 degrees of its arc apart */
+enum { BAG_POINTS = 31 };
 
 /* numbers rounded to 10 um (and 1e-5 rad): far below what a drawing shows, and the file
  * holds short decimals instead of 17 digits */
@@ -64,7 +68,7 @@ occ_status cli_run_animation_write(const occ_restraint_run *rr, const occ_run_re
   bool have_bag = occ_restraint_run_airbag_params(rr) != NULL;
   int belt = ok && have_belt ? cli_animation_shape(a, "belt", CLI_SHAPE_POLYLINE, CLI_LAYER_BELT,
                                                    BELT_WIDTH) : -1;
-  int bag = ok && have_bag ? cli_animation_shape(a, "airbag", CLI_SHAPE_ELLIPSE, CLI_LAYER_AIRBAG, 0)
+  int bag = ok && have_bag ? cli_animation_shape(a, "airbag", CLI_SHAPE_POLYGON, CLI_LAYER_AIRBAG, 0)
                            : -1;
   ok = ok && (!have_belt || belt >= 0) && (!have_bag || bag >= 0);
   for (size_t k = 0; ok && k < nf; ++k) {
@@ -96,18 +100,23 @@ occ_status cli_run_animation_write(const occ_restraint_run *rr, const occ_run_re
     }
     if (ok && belt >= 0) ok = set_rounded(a, belt, &sn.belt[0][0], 2 * sn.nbelt);
     if (ok && bag >= 0 && sn.bag_fraction > 0) {
-      double f = cbrt(sn.bag_fraction);
-      double c[5] = {sn.bag_center[0], sn.bag_center[1], f * sn.bag_semi_depth,
-                     f * sn.bag_semi_height, sn.bag_angle};
-      ok = set_rounded(a, bag, c, 5); /* before it fires the bag is absent (null) */
+      /* the dome's sagittal section (occ_airbag_outline) scaled by the cube root of the
+       * deployed share about the rear panel's centre; the polygon closes it along the rear
+       * panel. Before it fires the bag is absent (null). */
+      double xz[BAG_POINTS][2];
+      occ_airbag_outline(occ_restraint_run_airbag_params(rr), cbrt(sn.bag_fraction), 1.0,
+                         BAG_POINTS, xz);
+      for (size_t j = 0; j < BAG_POINTS; ++j) xz[j][1] = -xz[j][1]; /* z down to y up */
+      ok = set_rounded(a, bag, &xz[0][0], 2 * BAG_POINTS);
     }
   }
   if (ok)
     ok = cli_animation_note(
         a, "The occupant's contact ellipses and the interior's surfaces at the recorded "
            "coordinates; the belt path through its points projected on the side view (the "
-           "two lap points coincide); the airbag as its full sagittal section scaled by the "
-           "cube root of its deployed volume share, its back on the hub (the bag model is a "
+           "two lap points coincide); the airbag as the dome's sagittal section (its rear "
+           "panel on the hub) scaled by the cube root of its deployed volume share about the "
+           "rear panel's centre (the bag model is a "
            "uniform-pressure volume, so the drawn section overlaps the head and chest where "
            "they load it). Time from the start of the event.");
   occ_status st = ok ? cli_animation_write(a, path, err)

@@ -170,6 +170,14 @@ occ_status occ_airbag_evaluate(const occ_airbag_params *p, const occ_airbag_stat
                                double dt, const occ_airbag_pose *poses, occ_airbag_state *out,
                                occ_error *err);
 
+/* the bag's outline in its sagittal mid-plane, vehicle frame (x, z), m (src/airbag/outline.c,
+ * for figures): n points (n >= 2) of the front panel u = 1 - 2 sqrt(1 - v^2) from v = -1 to
+ * v = 1, the first and last on the rear panel, which closes the outline from the last point
+ * back to the first; scaled by size about the rear panel's centre on the module cover (1: the
+ * full bag), the depth by depth_scale more (1: the nominal dome) */
+void occ_airbag_outline(const occ_airbag_params *p, double size, double depth_scale, size_t n,
+                        double (*xz)[2]);
+
 /* orifice mass flow (kg/s) out of gas at p (Pa), density rho (kg/m^3) into p_a */
 double occ_orifice_mass_flow(double cd, double area, double p, double rho, double p_a,
                              double gamma);

@@ -1,1 +1,2 @@
 target_sources(occusim PRIVATE airbag.c)
+target_sources(occusim PRIVATE outline.c)

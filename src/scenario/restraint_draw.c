@@ -1,6 +1,7 @@
 /* The figure of a restrained run (include/occusim/restraint_run.h): the occupant, the belt
  * path and the airbag at several instants, side by side, drawn with PLplot directly on a
  * page of occ_plot_page_open (equal scales, as src/occupant/draw.c does for the model alone). */
+#include "occusim/airbag.h"
 #include "occusim/restraint_run.h"
 #include "occusim/plot.h"
 
@@ -23,9 +24,10 @@ static void ellipse_line(double cx, double cy, double ang, double a, double b, d
   }
 }
 
-/* one panel: the model at the snapshot's q, then the belt and the bag */
+/* one panel: the model at the snapshot's q, then the belt and the bag (bag: its parameters,
+ * NULL when none is fitted) */
 static void panel(const occ_model *m, occ_mbd_state *s, const occ_restraint_snapshot *sn,
-                  const double box[4]) {
+                  const occ_airbag_params *bag, const double box[4]) {
   const occ_model_desc *d = &m->desc;
   memcpy(s->q, sn->q, (size_t)m->mbd->nv * sizeof *s->q);
   occ_mbd_kinematics(m->mbd, s);
@@ -64,11 +66,13 @@ static void panel(const occ_model *m, occ_mbd_state *s, const occ_restraint_snap
     ellipse_line(p.cx, p.cy, p.angle, p.a, p.b, x, y);
     plline(NPTS, x, y);
   }
-  if (sn->bag_fraction > 0) {
-    /* the bag's sagittal section, its size growing as the cube root of the deployed share */
-    double k = cbrt(sn->bag_fraction);
-    ellipse_line(sn->bag_center[0], sn->bag_center[1], sn->bag_angle, k * sn->bag_semi_depth,
-                 k * sn->bag_semi_height, x, y);
+  if (bag && sn->bag_fraction > 0) {
+    /* the dome's sagittal section (occ_airbag_outline), its size growing as the cube root of
+     * the deployed share about the rear panel's centre on the hub; closed by the rear panel */
+    double xz[NPTS - 1][2];
+    occ_airbag_outline(bag, cbrt(sn->bag_fraction), 1.0, NPTS - 1, xz);
+    for (int i = 0; i < NPTS - 1; ++i) x[i] = xz[i][0], y[i] = -xz[i][1]; /* z down to y up */
+    x[NPTS - 1] = x[0], y[NPTS - 1] = y[0];
     plcol0(5);
     plwidth(2.0);
     plline(NPTS, x, y);
@@ -128,7 +132,7 @@ occ_status occ_restraint_draw_svg(const occ_restraint_run *r, const occ_model *m
     occ_mbd_state_free(s);
     return st;
   }
-  for (int k = 0; k < n; ++k) panel(m, s, &sn[k], box);
+  for (int k = 0; k < n; ++k) panel(m, s, &sn[k], occ_restraint_run_airbag_params(r), box);
   occ_mbd_state_free(s);
   (void)title; /* each panel carries its time; the file name says the rest */
   return occ_plot_page_close(&page, err);

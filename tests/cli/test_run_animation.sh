@@ -2,7 +2,8 @@
 # output sample when those are coarser), a shape for every body ellipse and every interior
 # surface of the model the run used (read back from `occusim model write`), the belt path and
 # the airbag, all numbers finite; invariants of the drawing: the retractor and the D-ring are
-# fixed to the vehicle, the bag is absent until it fires and its back stays on the hub.
+# fixed to the vehicle, the bag (the dome's section, a polygon) is absent until it fires and
+# its back (the rear panel's centre) stays on the hub.
 . "$(dirname "$0")/lib.sh"
 
 short="--set simulation.duration_ms=40 --set simulation.settle_ms=100 --set pulse.delta_v_kmh=40"
@@ -60,12 +61,15 @@ if bag:
         g = f["g"][i]
         if fire is not None and f["t"] < fire - 1e-9: need(g is None, "airbag drawn at %g s before it fires" % f["t"])
         if g is None: continue
-        backs.append((g[0] + g[2] * math.cos(g[4]), g[1] + g[2] * math.sin(g[4])))
+        # a polygon of the dome's front panel: its first and last points end the rear panel
+        need(shapes["airbag"][1]["kind"] == "polygon" and len(g) >= 8 and len(g) % 2 == 0,
+             "airbag: a polygon")
+        backs.append(((g[0] + g[-2]) / 2, (g[1] + g[-1]) / 2, math.hypot(g[-2] - g[0], g[-1] - g[1])))
     need(len(backs) > 0, "airbag: drawn in some frame")
     need(all(math.hypot(b[0] - backs[0][0], b[1] - backs[0][1]) < 1e-4 for b in backs), "airbag: its back leaves the hub")
     if backs:
-        # it grows to its full section once deployed
-        need(max(f["g"][i][3] for f in a["frames"] if f["g"][i]) > 0.2, "airbag: never grows")
+        # it grows to its full section once deployed (the rear panel's height: 2 x 0.32 m)
+        need(max(b[2] for b in backs) > 0.4, "airbag: never grows")
 for b in bad[:8]: print("  " + b)
 sys.exit(1 if bad else 0)
 PY
