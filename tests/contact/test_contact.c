@@ -8,6 +8,7 @@
 
 #include "occusim/contact.h"
 #include "test_util.h"
+#include "test_fixtures.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -161,12 +162,8 @@ static double brute_chord_behind(const occ_ellipse_pose *e, double xe) {
  * closest point on the ellipse) jumps there, which is why the face's is used. */
 static void slides_off_the_end_continuously(void **state) {
   (void)state;
-  occ_contact_law law;
-  memset(&law, 0, sizeof law);
-  law.loading.n = 2;
-  law.loading.x[0] = 0, law.loading.y[0] = 0;
-  law.loading.x[1] = 0.1, law.loading.y[1] = 1e5;
-  law.damping = 2000, law.damping_depth = 0.002, law.friction = 0.3, law.slip_velocity = 0.1;
+  occ_contact_law law = test_linear_contact_law();
+  law.damping = 2000, law.damping_depth = 0.002, law.friction = 0.3;
   occ_surface seg = occ_surface_segment(0.0, 0.0, 1.0, 0.0); /* free side up, ends at x = 0, 1 */
   double v[2] = {-1.0, -0.2}; /* sliding towards the end at x = 0 and pressing in */
   double worst[2] = {0, 0}, fcross_face = 0, fcross_corner = 0;

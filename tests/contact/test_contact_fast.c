@@ -12,6 +12,7 @@
 
 #include "occusim/contact.h"
 #include "test_util.h"
+#include "test_fixtures.h"
 
 #include <math.h>
 #include <stdbool.h>
@@ -274,12 +275,8 @@ static void random_configurations(void **state) {
  * free side (a history with contact) keeps its force */
 static void contact_begins_at_surface(void **state) {
   (void)state;
-  occ_contact_law law;
-  memset(&law, 0, sizeof law);
-  law.loading.n = 2;
-  law.loading.x[0] = 0, law.loading.y[0] = 0;
-  law.loading.x[1] = 0.1, law.loading.y[1] = 1e5;
-  law.damping_depth = 0.001, law.slip_velocity = 0.1;
+  occ_contact_law law = test_linear_contact_law();
+  law.damping_depth = 0.001;
   occ_surface seg = occ_surface_segment(-1, 0, 1, 0);
   occ_ellipse_pose e = {0, 0.03, 0, 0.10, 0.05}; /* 0.02 deep, extent 0.05 */
   occ_contact_geom g;

@@ -14,6 +14,7 @@
 #include "occusim/model_build.h"
 #include "occusim/scenario.h"
 #include "test_util.h"
+#include "test_fixtures.h"
 
 #include <math.h>
 #include <string.h>
@@ -36,16 +37,12 @@ static void commit_fresh_history(occ_contact_element *e, const occ_model *m, occ
 
 static void same_pairs_as_the_full_test(void **state) {
   (void)state;
-  occ_scenario sc;
-  occ_scenario_default(&sc);
   occ_model_desc d;
   occ_occupant_info info;
+  test_describe_default(&d, &info);
   occ_error err = {{0}};
-  occ_status st = occ_scenario_describe(&sc, &d, &info, &err);
-  if (st != OCC_OK) print_error("%s\n", err.message);
-  assert_int_equal(st, OCC_OK);
   occ_model m;
-  st = occ_model_build(&d, NULL, &m, &err);
+  occ_status st = occ_model_build(&d, NULL, &m, &err);
   if (st != OCC_OK) print_error("%s\n", err.message);
   assert_int_equal(st, OCC_OK);
   occ_model_desc_free(&d);

@@ -17,6 +17,7 @@
 #include "occusim/model_build.h"
 #include "occusim/scenario.h"
 #include "test_util.h"
+#include "test_fixtures.h"
 
 #include <math.h>
 #include <string.h>
@@ -70,14 +71,9 @@ static void sense(run *r, const double *q, const double *qd, double t) {
 
 static void outputs_equal_independent_evaluations(void **state) {
   (void)state;
-  occ_scenario sc;
-  occ_scenario_default(&sc);
   occ_model_desc d;
   occ_occupant_info info;
-  occ_error err = {{0}};
-  occ_status st = occ_scenario_describe(&sc, &d, &info, &err);
-  if (st != OCC_OK) print_error("%s\n", err.message);
-  assert_int_equal(st, OCC_OK);
+  test_describe_default(&d, &info);
   size_t ns = d.nsensors;
   assert_true(ns > 20);
 

@@ -22,17 +22,24 @@ static void short_scenario(occ_scenario *s) {
   assert_int_equal(occ_scenario_set(s, "simulation.settle_ms", "200", "test", NULL), OCC_OK);
 }
 
+/* the evaluation of the short scenario (sc) and a problem of one variable, var, with the
+ * objective WBIM */
+static void short_study(occ_scenario *sc, occ_sim_eval *e, occ_study_problem *p, const char *var,
+                        occ_error *err) {
+  short_scenario(sc);
+  assert_int_equal(occ_sim_eval_init(e, sc, NULL, err), OCC_OK);
+  memset(p, 0, sizeof *p);
+  assert_int_equal(occ_study_parse_var(p, var, err), OCC_OK);
+  assert_int_equal(occ_study_parse_objective(p, "WBIM", err), OCC_OK);
+}
+
 static void finite_quantities(void **state) {
   (void)state;
   occ_scenario sc;
-  short_scenario(&sc);
   occ_sim_eval e;
-  occ_error err = {{0}};
-  assert_int_equal(occ_sim_eval_init(&e, &sc, NULL, &err), OCC_OK);
   occ_study_problem p;
-  memset(&p, 0, sizeof p);
-  assert_int_equal(occ_study_parse_var(&p, "pulse.delta_v_kmh=30:60", &err), OCC_OK);
-  assert_int_equal(occ_study_parse_objective(&p, "WBIM", &err), OCC_OK);
+  occ_error err = {{0}};
+  short_study(&sc, &e, &p, "pulse.delta_v_kmh=30:60", &err);
   assert_int_equal(occ_study_parse_objective(&p, "HIC15", &err), OCC_OK);
   assert_int_equal(occ_study_parse_constraint(&p, "max_head_dx_mm<=2000", &err), OCC_OK);
   assert_int_equal(occ_sim_eval_check(&e, &p, &err), OCC_OK);
@@ -76,14 +83,10 @@ static void finite_quantities(void **state) {
 static void checks(void **state) {
   (void)state;
   occ_scenario sc;
-  short_scenario(&sc);
   occ_sim_eval e;
-  occ_error err = {{0}};
-  assert_int_equal(occ_sim_eval_init(&e, &sc, NULL, &err), OCC_OK);
   occ_study_problem p;
-  memset(&p, 0, sizeof p);
-  assert_int_equal(occ_study_parse_var(&p, "pulse.delta_v_kmh=30:300", &err), OCC_OK);
-  assert_int_equal(occ_study_parse_objective(&p, "WBIM", &err), OCC_OK);
+  occ_error err = {{0}};
+  short_study(&sc, &e, &p, "pulse.delta_v_kmh=30:300", &err);
   /* the upper bound is out of the key's range */
   assert_int_not_equal(occ_sim_eval_check(&e, &p, &err), OCC_OK);
   assert_non_null(strstr(err.message, "pulse.delta_v_kmh"));
