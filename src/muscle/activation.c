@@ -48,35 +48,40 @@ occ_activation_set occ_activation_set_relaxed(double a_min) {
  * the closest known one. */
 static const char *const TOP_KEYS[] = {"a_m", NULL};
 
+/* the file's a_m mapping, its keys checked against groups (NULL-terminated) */
+static occ_status a_m_of(occ_yaml *y, const char *const *groups, yaml_node_t **a_m) {
+  yaml_node_t *root = occ_yaml_root(y);
+  if (!root || (root->type == YAML_SCALAR_NODE && !root->data.scalar.length))
+    return occ_fail(y->err, OCC_ERR_PARSE, "%s:1: key 'a_m': the file is empty", y->path);
+  if (root->type != YAML_MAPPING_NODE)
+    return occ_fail(y->err, OCC_ERR_PARSE, "%s:%zu: expected a mapping with the key 'a_m'",
+                    y->path, occ_yaml_line(root));
+  occ_status st = occ_yaml_check_keys(y, root, TOP_KEYS, "the activation file");
+  if (st != OCC_OK) return st;
+  *a_m = occ_yaml_get(y, root, "a_m");
+  if (!*a_m)
+    return occ_fail(y->err, OCC_ERR_PARSE, "%s:%zu: key 'a_m': required but missing", y->path,
+                    occ_yaml_line(root));
+  if ((*a_m)->type != YAML_MAPPING_NODE)
+    return occ_fail(y->err, OCC_ERR_PARSE, "%s:%zu: key 'a_m': expected a mapping of group: value",
+                    y->path, occ_yaml_line(*a_m));
+  return occ_yaml_check_keys(y, *a_m, groups, "a_m");
+}
+
 occ_status occ_activation_file_read(const char *path, occ_activation_set *out, occ_error *err) {
   occ_yaml y;
   occ_status st = occ_yaml_load(&y, path, err);
   if (st != OCC_OK) return st;
-  yaml_node_t *root = occ_yaml_root(&y);
   const char *groups[OCC_MG_COUNT + 1];
   for (int g = 0; g < OCC_MG_COUNT; g++) groups[g] = occ_muscle_group_name((occ_muscle_group)g);
   groups[OCC_MG_COUNT] = NULL;
   occ_activation_set tmp = occ_activation_set_relaxed(SEED_A_MIN);
   yaml_node_t *a_m = NULL;
-  if (!root || (root->type == YAML_SCALAR_NODE && !root->data.scalar.length))
-    st = occ_fail(err, OCC_ERR_PARSE, "%s:1: key 'a_m': the file is empty", path);
-  else if (root->type != YAML_MAPPING_NODE)
-    st = occ_fail(err, OCC_ERR_PARSE, "%s:%zu: expected a mapping with the key 'a_m'", path,
-                  occ_yaml_line(root));
-  else if ((st = occ_yaml_check_keys(&y, root, TOP_KEYS, "the activation file")) != OCC_OK)
-    ;
-  else if (!(a_m = occ_yaml_get(&y, root, "a_m")))
-    st = occ_fail(err, OCC_ERR_PARSE, "%s:%zu: key 'a_m': required but missing", path,
-                  occ_yaml_line(root));
-  else if (a_m->type != YAML_MAPPING_NODE)
-    st = occ_fail(err, OCC_ERR_PARSE, "%s:%zu: key 'a_m': expected a mapping of group: value",
-                  path, occ_yaml_line(a_m));
-  else
-    st = occ_yaml_check_keys(&y, a_m, groups, "a_m");
+  st = a_m_of(&y, groups, &a_m);
   /* the values in the file's order, then the groups left out */
   bool seen[OCC_MG_COUNT] = {false};
-  for (yaml_node_pair_t *p = st == OCC_OK ? a_m->data.mapping.pairs.start : NULL;
-       p && p < a_m->data.mapping.pairs.top && st == OCC_OK; ++p) {
+  yaml_node_pair_t *p = st == OCC_OK ? a_m->data.mapping.pairs.start : NULL;
+  for (; p && p < a_m->data.mapping.pairs.top && st == OCC_OK; ++p) {
     const yaml_node_t *k = yaml_document_get_node(&y.doc, p->key);
     const char *name = (const char *)k->data.scalar.value; /* a group: occ_yaml_check_keys */
     int g = occ_muscle_group_find(name);
