@@ -1,0 +1,126 @@
+/* Diagnostic of the chest in a restrained run (issues 5 and 7; not a benchmark: it measures no
+ * time and scripts/bench.sh does not run it). For one scenario it prints, at every output step,
+ * what loads the sternum and the rib cage, and the belt's geometry over the chest:
+ *
+ *   diag_chest SCENARIO.yaml|- [KEY=VALUE ...] > chest.csv   (-: the embedded default)
+ *
+ * Columns (SI; vehicle frame of the engine: x forward, z down; angles about +y):
+ *   t_s                  time since the start of the event
+ *   defl_mm              the chest deflection channel (sternum stroke, + compression)
+ *   T_upper_N            belt tension D-ring -> upper chest point (the shoulder segment)
+ *   T_diag_N             belt tension upper chest point -> lower sternum point
+ *   T_lower_N            belt tension lower sternum point -> buckle
+ *   wrap_chest_deg       the belt's wrap angle at the lower sternum point
+ *   belt_st_fx_N, belt_st_fz_N   the belt's force on the lower sternum point (on the sternum)
+ *   belt_up_fx_N, belt_up_fz_N   the belt's force on the upper chest point (on the thorax)
+ *   st_other_fx_N, st_other_fz_N every other external force on the sternum body (its
+ *                        contacts: rim, hub), the engine's external force less the belt's
+ *   bag_chest_fx_N, bag_chest_fz_N the bag's pressure force on the chest ellipse (it acts on
+ *                        the thorax body, restraint_ext.c)
+ *   thorax_angle_deg     the thorax body's angle
+ *   thorax_x_mm, sternum_x_mm    body origins' x in the vehicle frame
+ *   ax_thorax_g          the thorax origin's x acceleration (vehicle frame), in g
+ *   elbow_right_deg      the right forearm's angle less the upper arm's (the elbow's flexion
+ *                        up to a constant of the built posture's sign convention)
+ * The columns are the extension's view after each accepted step's output. */
+#include "occusim/airbag.h"
+#include "occusim/belt.h"
+#include "occusim/model_build.h"
+#include "occusim/restraint_run.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+typedef struct watcher {
+  occ_run_extension ext;     /* first: the run calls it as an extension */
+  occ_restraint_run *rr;     /* the restraint system of the run */
+  int sternum, thorax;       /* engine bodies */
+  int upper_arm, forearm;    /* engine bodies of the right arm */
+  int ch_defl;               /* the chest deflection channel */
+  double *channels;          /* (nsensors) scratch for the channel values */
+  size_t nchannels;          /* its length */
+} watcher;
+
+static int sensor_named(const occ_model *m, const char *name) {
+  for (size_t k = 0; k < m->desc.nsensors; ++k)
+    if (strcmp(m->desc.sensors[k].name, name) == 0) return (int)k;
+  return -1;
+}
+
+static occ_status attach(occ_run_extension *e, const occ_model *m, const occ_occupant_info *info,
+                         occ_mbd_state *s, bool settling, occ_error *err) {
+  (void)s, (void)err;
+  watcher *w = (watcher *)e;
+  if (settling) return OCC_OK;
+  w->sternum = m->body_index[info->sternum];
+  w->thorax = m->body_index[info->thorax];
+  w->upper_arm = m->body_index[info->upper_arm[OCC_RIGHT]];
+  w->forearm = m->body_index[info->forearm[OCC_RIGHT]];
+  w->ch_defl = sensor_named(m, "chest_deflection_mm");
+  return OCC_OK;
+}
+
+static void sample(occ_run_extension *e, const occ_model *m, const occ_mbd_state *s, double *v) {
+  (void)v;
+  watcher *w = (watcher *)e;
+  const occ_belt_state *b = occ_restraint_run_belt(w->rr);
+  const occ_airbag_state *a = occ_restraint_run_airbag(w->rr);
+  if (!b || w->sternum < 0 || m->desc.nsensors > w->nchannels) return;
+  occ_model_channels(m, s, NULL, w->channels);
+  double defl = w->ch_defl >= 0 ? w->channels[w->ch_defl] : NAN;
+  enum { DRING = 1, UPPER = 2, LOWER = 3 };
+  int st = w->sternum, th = w->thorax;
+  double bx = b->force_xz[LOWER][0], bz = b->force_xz[LOWER][1];
+  double ox = s->cfrc_ext[3 * st + 1] - bx, oz = s->cfrc_ext[3 * st + 2] - bz;
+  double gx = a ? a->force[1][0] : 0, gz = a ? a->force[1][1] : 0;
+  printf("%.5f,%.2f,%.1f,%.1f,%.1f,%.2f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.2f,%.1f,%.1f,"
+         "%.2f,%.1f\n",
+         s->time, defl, b->tension[DRING], b->tension[UPPER], b->tension[LOWER],
+         b->wrap[LOWER] * 57.29577951308232, bx, bz, b->force_xz[UPPER][0], b->force_xz[UPPER][1],
+         ox, oz, gx, gz, s->xang[th] * 57.29577951308232, s->xpos[2 * th] * 1e3,
+         s->xpos[2 * st] * 1e3, s->cacc[3 * th + 1] / 9.80665,
+         (s->xang[w->forearm] - s->xang[w->upper_arm]) * 57.29577951308232);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2 || strcmp(argv[1], "--help") == 0) {
+    fprintf(stderr, "usage: diag_chest SCENARIO.yaml [KEY=VALUE ...] > chest.csv\n");
+    return argc < 2 ? 2 : 0;
+  }
+  occ_scenario sc;
+  occ_error err = {{0}};
+  const char *sets[64];
+  size_t nsets = 0;
+  for (int i = 2; i < argc && nsets < 64; ++i) sets[nsets++] = argv[i];
+  if (occ_scenario_load(strcmp(argv[1], "-") == 0 ? NULL : argv[1], sets, nsets, &sc, &err) != OCC_OK) {
+    fprintf(stderr, "diag_chest: %s\n", err.message);
+    return 2;
+  }
+  occ_restraint_run *rr = NULL;
+  if (occ_restraint_run_create(&sc, &rr, &err) != OCC_OK) {
+    fprintf(stderr, "diag_chest: %s\n", err.message);
+    return 2;
+  }
+  static double channels[1024];
+  watcher w;
+  memset(&w, 0, sizeof w);
+  w.ext.attach = attach;
+  w.ext.sample = sample;
+  w.rr = rr;
+  w.sternum = w.thorax = -1;
+  w.channels = channels;
+  w.nchannels = sizeof channels / sizeof channels[0];
+  printf("t_s,defl_mm,T_upper_N,T_diag_N,T_lower_N,wrap_chest_deg,belt_st_fx_N,belt_st_fz_N,"
+         "belt_up_fx_N,belt_up_fz_N,st_other_fx_N,st_other_fz_N,bag_chest_fx_N,bag_chest_fz_N,"
+         "thorax_angle_deg,thorax_x_mm,sternum_x_mm,ax_thorax_g,elbow_right_deg\n");
+  occ_run_extension *ext[2] = {occ_restraint_run_extension(rr), &w.ext};
+  occ_run_result r;
+  memset(&r, 0, sizeof r);
+  occ_status stat = occ_scenario_run_ext(&sc, ext, 2, &r, &err);
+  if (stat != OCC_OK) fprintf(stderr, "diag_chest: %s\n", err.message);
+  fprintf(stderr, "chest deflection %.2f mm\n", r.summary.chest_deflection_mm);
+  occ_run_result_free(&r);
+  occ_restraint_run_free(rr);
+  return stat == OCC_OK ? 0 : 3;
+}
