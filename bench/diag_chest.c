@@ -22,9 +22,14 @@
  *   ax_thorax_g          the thorax origin's x acceleration (vehicle frame), in g
  *   elbow_right_deg      the right forearm's angle less the upper arm's (the elbow's flexion
  *                        up to a constant of the built posture's sign convention)
+ *   grip_along_right_N   the grip spring's force on the right hand along the forearm (> 0 the
+ *                        rim pulls the hand, the arm in tension; < 0 it pushes it back); valid
+ *                        while the hand holds the rim (muscles on), its damper left out
+ *   grip_right_fx_N, grip_right_fz_N  the same spring force, vehicle frame (x forward, z down)
  * The columns are the extension's view after each accepted step's output. */
 #include "occusim/airbag.h"
 #include "occusim/belt.h"
+#include "occusim/bracing.h"
 #include "occusim/model_build.h"
 #include "occusim/restraint_run.h"
 
@@ -37,6 +42,11 @@ typedef struct watcher {
   occ_restraint_run *rr;     /* the restraint system of the run */
   int sternum, thorax;       /* engine bodies */
   int upper_arm, forearm;    /* engine bodies of the right arm */
+  double hand[2];            /* m, the right hand point in the forearm frame (engine axes) */
+  double elbow[2];           /* m, the right elbow in the forearm frame */
+  double rim[2];             /* m, where the hand was in the built posture (the grip's rim
+                                point, bracing_ext.c), vehicle frame */
+  double grip_k;             /* N/m, the grip's stiffness (occ_grip_pedal_params_default) */
   int ch_defl;               /* the chest deflection channel */
   double *channels;          /* (nsensors) scratch for the channel values */
   size_t nchannels;          /* its length */
@@ -52,7 +62,15 @@ static occ_status attach(occ_run_extension *e, const occ_model *m, const occ_occ
                          occ_mbd_state *s, bool settling, occ_error *err) {
   (void)s, (void)err;
   watcher *w = (watcher *)e;
-  if (settling) return OCC_OK;
+  if (settling) {
+    /* the built posture: the grip ties the hand to this point (bracing_ext.c, build) */
+    int fa = m->body_index[info->forearm[OCC_RIGHT]];
+    w->hand[0] = info->hand_point[0], w->hand[1] = -info->hand_point[1];
+    w->elbow[0] = m->mbd->jnt_cpoint[2 * fa], w->elbow[1] = m->mbd->jnt_cpoint[2 * fa + 1];
+    occ_mbd_kinematics(m->mbd, s);
+    occ_mbd_point_position(s, fa, w->hand, w->rim);
+    return OCC_OK;
+  }
   w->sternum = m->body_index[info->sternum];
   w->thorax = m->body_index[info->thorax];
   w->upper_arm = m->body_index[info->upper_arm[OCC_RIGHT]];
@@ -74,13 +92,21 @@ static void sample(occ_run_extension *e, const occ_model *m, const occ_mbd_state
   double bx = b->force_xz[LOWER][0], bz = b->force_xz[LOWER][1];
   double ox = s->cfrc_ext[3 * st + 1] - bx, oz = s->cfrc_ext[3 * st + 2] - bz;
   double gx = a ? a->force[1][0] : 0, gz = a ? a->force[1][1] : 0;
+  /* the grip's spring force on the right hand (its damper left out) split along the forearm:
+   * > 0 the rim pulls the hand away from the elbow (the arm in tension), < 0 it pushes back */
+  double hx[2], ex[2];
+  occ_mbd_point_position(s, w->forearm, w->hand, hx);
+  occ_mbd_point_position(s, w->forearm, w->elbow, ex);
+  double u[2] = {hx[0] - ex[0], hx[1] - ex[1]}, L = hypot(u[0], u[1]);
+  double Fs[2] = {w->grip_k * (w->rim[0] - hx[0]), w->grip_k * (w->rim[1] - hx[1])};
+  double along = L > 0 ? (Fs[0] * u[0] + Fs[1] * u[1]) / L : 0;
   printf("%.5f,%.2f,%.1f,%.1f,%.1f,%.2f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.2f,%.1f,%.1f,"
-         "%.2f,%.1f\n",
+         "%.2f,%.1f,%.1f,%.1f,%.1f\n",
          s->time, defl, b->tension[DRING], b->tension[UPPER], b->tension[LOWER],
          b->wrap[LOWER] * 57.29577951308232, bx, bz, b->force_xz[UPPER][0], b->force_xz[UPPER][1],
          ox, oz, gx, gz, s->xang[th] * 57.29577951308232, s->xpos[2 * th] * 1e3,
          s->xpos[2 * st] * 1e3, s->cacc[3 * th + 1] / 9.80665,
-         (s->xang[w->forearm] - s->xang[w->upper_arm]) * 57.29577951308232);
+         (s->xang[w->forearm] - s->xang[w->upper_arm]) * 57.29577951308232, along, Fs[0], Fs[1]);
 }
 
 int main(int argc, char **argv) {
@@ -109,11 +135,12 @@ int main(int argc, char **argv) {
   w.ext.sample = sample;
   w.rr = rr;
   w.sternum = w.thorax = -1;
+  w.grip_k = occ_grip_pedal_params_default().grip_stiffness;
   w.channels = channels;
   w.nchannels = sizeof channels / sizeof channels[0];
   printf("t_s,defl_mm,T_upper_N,T_diag_N,T_lower_N,wrap_chest_deg,belt_st_fx_N,belt_st_fz_N,"
          "belt_up_fx_N,belt_up_fz_N,st_other_fx_N,st_other_fz_N,bag_chest_fx_N,bag_chest_fz_N,"
-         "thorax_angle_deg,thorax_x_mm,sternum_x_mm,ax_thorax_g,elbow_right_deg\n");
+         "thorax_angle_deg,thorax_x_mm,sternum_x_mm,ax_thorax_g,elbow_right_deg,grip_along_right_N,grip_right_fx_N,grip_right_fz_N\n");
   occ_run_extension *ext[2] = {occ_restraint_run_extension(rr), &w.ext};
   occ_run_result r;
   memset(&r, 0, sizeof r);
