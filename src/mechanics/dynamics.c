@@ -344,6 +344,23 @@ void occ_mbd_rnea(const occ_mbd_model *m, occ_mbd_state *s, const double *qdd, d
 
 void occ_mbd_reactions(const occ_mbd_model *m, occ_mbd_state *s, const unsigned char *react) {
   subtree_forces(m, s, react, s->cfrc_joint);
+  /* the linearly implicit step: the accelerations (cacc) are the step's, which the elements'
+   * loads realize together with their implicit parts F f (occ_mbd_implicit_rates, with the
+   * output evaluation's h = dt); without these in the body forces, a load cell above a body
+   * with an implicit load (friction on the head) reads -F f as its own load (session 5) */
+  struct occ_mbd_state_internal *in = s->internal;
+  if (!in->lin) return;
+  double h = in->opt.dt;
+  for (int k = 0; k < in->nimpl; ++k) {
+    const occ_mbd_linearization *e = in->impl + k;
+    int b = e->body;
+    double u = occ_sp_dot(e->f, s->cvel + 3 * b), du = 0.0;
+    for (int r = 0; r < 3; ++r) du += e->f[r] * (s->cacc[3 * b + r] - in->abias[3 * b + r]);
+    double F = -h * e->stiffness * u - (h * e->damping + h * h * e->stiffness) * du;
+    for (int a = b; a >= 0; a = m->body_parent[a])
+      if (!react || react[a])
+        for (int r = 0; r < 3; ++r) s->cfrc_joint[3 * a + r] -= F * e->f[r];
+  }
 }
 
 /* ---------------------------------------------------------------- right-hand side */

@@ -458,10 +458,15 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
   w->valid = true;
 }
 
+/* the step of the linearly implicit Euler, 0 when the run steps explicitly */
+static double implicit_h(const occ_mbd_state *s) {
+  return occ_mbd_implicit(s) ? occ_mbd_state_options(s).dt : 0.0;
+}
+
 /* adds the force f of pair k (geometry g) to l: on the ellipse's body at the contact point,
  * the reaction on the surface's body if it has one */
 static void pair_load(const occ_model *m, size_t k, const occ_contact_geom *g,
-                      const occ_contact_force *f, occ_mbd_loads *l) {
+                      const occ_contact_force *f, double h, occ_mbd_loads *l) {
   const occ_contact_desc *c = &m->desc.contacts[k];
   int bi = m->body_index[m->desc.ellipses[c->ellipse].body];
   int sb = m->desc.surfaces[c->surface].body;
@@ -469,8 +474,24 @@ static void pair_load(const occ_model *m, size_t k, const occ_contact_geom *g,
   double pe[2], fe[2];
   flip(g->point, pe);
   flip(f->f, fe);
-  if (bs >= 0) occ_mbd_loads_add_pair(l, bi, pe, bs, pe, fe);
-  else occ_mbd_loads_add_force(l, bi, pe, fe);
+  if (bs >= 0) {
+    occ_mbd_loads_add_pair(l, bi, pe, bs, pe, fe);
+    return;
+  }
+  occ_mbd_loads_add_force(l, bi, pe, fe);
+  /* the linearly implicit step (h > 0, occ_mbd_implicit): the friction -mu F_n tanh(v_t/v_s)
+   * is a damper of slope c = mu F_n sech^2(v_t / v_s) / v_s along the tangent, which the
+   * explicit step resolves only for h c / m < 2 (docs/occupant.md, "Friction"), and which
+   * the step then treats implicitly (F_n held over the step; sech^2 = 1 - (F_t/(mu F_n))^2).
+   * A surface on a body couples two bodies and stays explicit (occ_mbd_loads_add_implicit). */
+  if (h > 0 && c->law.friction > 0 && f->normal > 0) {
+    double mfn = c->law.friction * f->normal, r = f->tangent / mfn;
+    double damping = mfn * (1.0 - r * r) / c->law.slip_velocity;
+    const double *nrm = g->at_end && f->from_face ? g->face_normal : g->normal;
+    double t[2] = {-nrm[1], nrm[0]}, te[2]; /* the tangent of occ_contact_force_eval */
+    flip(t, te);
+    if (damping > 0) occ_mbd_loads_add_implicit(l, bi, pe, te, damping, 0.0);
+  }
 }
 
 /* force of pair k with geometry g and history h; adds it to l when l is not NULL */
@@ -493,7 +514,7 @@ static void pair_force(const occ_model *m, const occ_mbd_state *s, size_t k,
     v[0] -= vs[0], v[1] -= vs[1];
   }
   occ_contact_force_eval(&c->law, ed->width, g, v, h, f);
-  if (l) pair_load(m, k, g, f, l);
+  if (l) pair_load(m, k, g, f, implicit_h(s), l);
 }
 
 /* the histories and velocities are those the last commit left and saw (bit for bit); a
@@ -523,7 +544,7 @@ static int contact_eval(occ_mbd_force *base, const occ_mbd_model *mm, const occ_
      * penetration is the maximum it recorded, a pair it found behind stays behind) */
     for (size_t i = 0; i < w->ntouch; ++i) {
       size_t k = w->touch[i];
-      pair_load(e->model, k, &w->geom[k], &w->force[k], l);
+      pair_load(e->model, k, &w->geom[k], &w->force[k], implicit_h(s), l);
     }
     return 0;
   }

@@ -155,7 +155,7 @@ void occ_run_result_free(occ_run_result *r) {
 }
 
 static occ_mbd_integrator integrator_of(const char *name) {
-  if (strcmp(name, "euler") == 0) return OCC_MBD_SYMPLECTIC_EULER;
+  if (strcmp(name, "euler") == 0 || strcmp(name, "implicit") == 0) return OCC_MBD_SYMPLECTIC_EULER;
   if (strcmp(name, "rk8pd") == 0) return OCC_MBD_GSL_RK8PD;
   if (strcmp(name, "rkf45") == 0) return OCC_MBD_GSL_RKF45;
   return OCC_MBD_RK4;
@@ -481,6 +481,10 @@ static occ_status run_with(const occ_scenario *sc, occ_run_extension *const *ext
   occ_mbd_options opt = occ_mbd_options_default();
   opt.integrator = integrator_of(sc->integrator);
   opt.dt = sc->dt_ms * 1e-3;
+  /* "implicit": semi-implicit Euler made linearly implicit in velocity for the joints'
+   * dampers, stops and frictions and the contacts' friction (docs/mechanics.md, "Implicit
+   * springs and dampers"; docs/occupant.md, "Step convergence") */
+  opt.implicit = strcmp(sc->integrator, "implicit") == 0;
   occ_mbd_state *state = occ_mbd_state_create(m->mbd, &opt, err);
   occ_contact_element ce;
   memset(&ce, 0, sizeof ce);

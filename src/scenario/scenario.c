@@ -100,7 +100,7 @@ occ_status occ_scenario_set(occ_scenario *s, const char *key, const char *value,
                             occ_error *err) {
   static const char *const SEXES[] = {"male", "female", NULL};
   static const char *const PULSES[] = {"ncap", "halfsine", "file", "none", NULL};
-  static const char *const INTEGRATORS[] = {"rk4", "euler", "rk8pd", "rkf45", NULL};
+  static const char *const INTEGRATORS[] = {"rk4", "euler", "rk8pd", "rkf45", "implicit", NULL};
   if (strcmp(key, "occupant.population") == 0) {
     occ_status st = set_word(s->population, sizeof s->population, key, value, where, NULL, err);
     if (st == OCC_OK && strcmp(value, "custom") != 0 &&

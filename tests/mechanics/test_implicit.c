@@ -6,7 +6,10 @@
  * - a force element's linearization on a swinging rod (a rank-one added inertia at its tip):
  *   one step against M qdd = Q - h k u J - (h c + h^2 k) J^2 qdd solved by hand, which
  *   checks the added inertia and the bias of the velocity-product accelerations;
- * - the same element on a sliding body equals the same spring-damper as a joint stop. */
+ * - the same element on a sliding body equals the same spring-damper as a joint stop;
+ * - a load cell above a body with an implicit load reads that load as the step applies it
+ *   (m a = F + R with F the element's force over the step, -c u+ for a damper), not the
+ *   explicit F(u) (session 5: the friction of a contact on the head read as a neck moment). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -164,12 +167,55 @@ static void element_equals_joint_stop(void **state) {
   occ_mbd_model_free(m2);
 }
 
+
+static void load_cell_reads_the_implicit_load(void **state) {
+  (void)state;
+  // a 3 kg slider along x and a 1 kg part fixed to it, the damper on the part (h c / m_2 = 5)
+  const double m1 = 3.0, m2 = 1.0, h = 1e-4, c = 5.0 * m2 / h, u0 = 1.0;
+  occ_mbd_builder *b = occ_mbd_builder_create();
+  occ_mbd_builder_set_gravity(b, 0.0, 0.0);
+  occ_mbd_body_spec base = {"base", m1, 0.1, {0.0, 0.0}};
+  occ_mbd_joint_spec j = occ_mbd_joint_spec_default();
+  j.type = OCC_MBD_JOINT_PRISMATIC;
+  j.qd0[0] = u0;
+  assert_int_equal(occ_mbd_builder_add_body(b, &base, &j, NULL, NULL), OCC_OK);
+  occ_mbd_body_spec part = {"part", m2, 0.01, {0.0, 0.0}};
+  occ_mbd_joint_spec jf = occ_mbd_joint_spec_default();
+  jf.type = OCC_MBD_JOINT_FIXED;
+  jf.parent = 0;
+  assert_int_equal(occ_mbd_builder_add_body(b, &part, &jf, NULL, NULL), OCC_OK);
+  occ_mbd_sensor_spec cell = {"cell", OCC_MBD_SENSOR_LOADCELL, 1, {0.0, 0.0}, 0.0, 0, {0, 0}, 0,
+                              false};
+  assert_int_equal(occ_mbd_builder_add_sensor(b, &cell, NULL, NULL), OCC_OK);
+  occ_mbd_model *m = occ_mbd_builder_finalize(b, NULL);
+  occ_mbd_builder_free(b);
+  assert_non_null(m);
+  occ_mbd_options o = occ_mbd_options_default();
+  o.dt = h;
+  for (int implicit = 0; implicit <= 1; ++implicit) {
+    o.implicit = implicit;
+    occ_mbd_state *s = occ_mbd_state_create(m, &o, NULL);
+    tip_damper t = {{"damper", 0, NULL, tip_eval, NULL}, 1, {0.0, 0.0}, {1.0, 0.0}, c, 0.0, 0.0};
+    assert_int_equal(occ_mbd_state_add_force(s, &t.base, NULL), OCC_OK);
+    assert_int_equal(occ_mbd_sensors(m, s, NULL), OCC_OK);
+    // the step's acceleration: explicit (m1 + m2) a = -c u, implicit = -c (u + h a)
+    double a = implicit ? -c * u0 / (m1 + m2 + h * c) : -c * u0 / (m1 + m2);
+    double F = implicit ? -c * (u0 + h * a) : -c * u0;
+    assert_close(s->sensordata[0], m2 * a - F, 1e-9 * c); /* the base's push on the part */
+    assert_int_equal(occ_mbd_step(m, s, NULL), OCC_OK);
+    assert_close((s->qd[0] - u0) / h, a, 1e-9 * c);
+    occ_mbd_state_free(s);
+  }
+  occ_mbd_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(stiff_damper_decays),
       cmocka_unit_test(stop_spring_recurrence),
       cmocka_unit_test(element_rank_one_on_a_rod),
       cmocka_unit_test(element_equals_joint_stop),
+      cmocka_unit_test(load_cell_reads_the_implicit_load),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
