@@ -46,7 +46,7 @@ typedef struct occ_scenario {
   double dt_ms;                     /* ms, integrator step */
   double output_ms;                 /* ms, channel sampling interval */
   double settle_ms;                 /* ms, settling time under gravity before the event */
-  char integrator[16];              /* rk4, euler, rk8pd, rkf45 */
+  char integrator[16];              /* rk4, euler, rk8pd, rkf45, implicit */
   /* room for later modules (issue 4 and 5): read and kept, not yet acted on */
   bool restraint_belt;              /* belt on/off (not modelled yet) */
   bool restraint_airbag;            /* airbag on/off (not modelled yet) */

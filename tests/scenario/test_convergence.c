@@ -5,11 +5,14 @@
  * (belt and airbag, run as occusim run runs it, with the restraint extension), the 50th male braced (occupant.bracing = 1), and the 50th male and the
  * 5th female without restraints. The peaks are those of summary.json, taken from the
  * channels filtered at their CFC class.
- * Not checked: the 95th male without restraints. Since session 4 its knees stay on the knee
- * bolster (docs/occupant.md, "Past the end of a segment") and bottom out in it at 36 kN, and
- * its upper-neck force late in the event (146 ms) converges at first order with a large
- * constant: -1.7 % at 0.05 ms against 0.025 ms, -3.0 % at 0.1 ms against 0.05 ms
- * (docs/occupant.md, "Step convergence"). */
+ * Not checked: the 95th male without restraints. Its upper-neck force late in the event
+ * (146 ms) converges at first order with a large constant: -1.7 % at 0.05 ms against
+ * 0.025 ms, -3.0 % at 0.1 ms against 0.05 ms. Session 5 measured the cause: by then the
+ * occupant has passed through the interior (pelvis 1.16 m forward, ahead of the knee bolster;
+ * the femur pulls the right knee into the bolster in tension), and the head, resting on the
+ * instrument panel, reloads it across the kink of its unloading curve (d / d_max = 0.7) at
+ * one step and not at the other. The knee's bottoming force itself converges (docs/occupant.md,
+ * "Step convergence"). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -34,9 +37,12 @@ static const char *const names[NVAL] = {
     "injury.chest_deflection_mm", "injury.femur_kN", "injury.tibia_kN"};
 
 /* the run of one case at dt_ms: its summary's peaks and its injury criteria */
-static void run(const char *pop, bool restrained, bool braced, double dt_ms, double out[NVAL]) {
+static void run_with(const char *pop, bool restrained, bool braced, const char *integrator,
+                     double dt_ms, double output_ms, double out[NVAL]) {
   occ_scenario sc;
   occ_scenario_default(&sc);
+  if (integrator) snprintf(sc.integrator, sizeof sc.integrator, "%s", integrator);
+  if (output_ms > 0) sc.output_ms = output_ms;
   occ_error err = {{0}};
   assert_int_equal(occ_scenario_set(&sc, "occupant.population", pop, "test", &err), OCC_OK);
   if (!restrained) {
@@ -77,6 +83,10 @@ static void run(const char *pop, bool restrained, bool braced, double dt_ms, dou
   occ_restraint_run_free(rr);
 }
 
+static void run(const char *pop, bool restrained, bool braced, double dt_ms, double out[NVAL]) {
+  run_with(pop, restrained, braced, NULL, dt_ms, 0.0, out);
+}
+
 static void check(const char *pop, bool restrained, bool braced) {
   occ_scenario def;
   occ_scenario_default(&def);
@@ -97,6 +107,27 @@ static void check(const char *pop, bool restrained, bool braced) {
   assert_int_equal(bad, 0);
 }
 
+/* the opt-in linearly implicit step (simulation.integrator = implicit, docs/occupant.md,
+ * "Step convergence", session 5) at 0.2 ms against 0.1 ms, both sampled at 0.2 ms: the 5th
+ * female belted, whose femur the explicit step at 0.2 ms moves by 1.7 % (the seat's friction
+ * chattering from step to step) */
+static void p5f_implicit_0_2_ms(void **state) {
+  (void)state;
+  double a[NVAL], b[NVAL];
+  run_with("p5f", true, false, "implicit", 0.2, 0.2, a);
+  run_with("p5f", true, false, "implicit", 0.1, 0.2, b);
+  int bad = 0;
+  for (int i = 0; i < NVAL; ++i) {
+    double rel = fabs(a[i] - b[i]) / fmax(fabs(b[i]), 1e-9);
+    if (!(rel < 0.01)) {
+      print_error("p5f implicit %s: %.6g at dt 0.2 ms, %.6g at 0.1 ms (%.2f %%)\n", names[i], a[i],
+                  b[i], 100 * rel);
+      ++bad;
+    }
+  }
+  assert_int_equal(bad, 0);
+}
+
 static void p50m(void **state) { (void)state; check("p50m", true, false); }
 static void p5f(void **state) { (void)state; check("p5f", true, false); }
 static void p95m(void **state) { (void)state; check("p95m", true, false); }
@@ -112,6 +143,7 @@ int main(void) {
       cmocka_unit_test(p50m_braced),
       cmocka_unit_test(p50m_unrestrained),
       cmocka_unit_test(p5f_unrestrained),
+      cmocka_unit_test(p5f_implicit_0_2_ms),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
