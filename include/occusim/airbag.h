@@ -55,6 +55,7 @@ typedef struct occ_airbag_body {
   double semi_a;  /* m, semi-axis along the body's local x axis */
   double semi_b;  /* m, semi-axis along the body's local z axis */
   double width;   /* m, lateral width (y), centred on the bag's mid-plane */
+  bool frees_fabric; /* its intrusion frees the fabric that deepens the dome (the bulge) */
   char name[16];  /* "head", "chest" */
 } occ_airbag_body;
 
@@ -88,6 +89,9 @@ typedef struct occ_airbag_params {
   double vent_cd;        /* -, vent discharge coefficient (restraint.vent_cd) */
   double leak_area;      /* m^2, effective fabric leakage area (discharge included); 0 none */
   double max_substep;    /* s, largest gas substep (default 50 us) */
+  double bulge_recovery; /* -, k in [0, 1): the share of the bodies' intrusion the free fabric
+                          * takes back by deepening the dome (session 5; 0: the fixed dome) */
+  double bulge_max;      /* -, >= 1, the depth scale at which the fabric is taut */
   size_t nbodies;        /* bodies that can enter the bag */
   occ_airbag_body body[OCC_AIRBAG_MAX_BODIES]; /* their shapes */
   /* the chord rule, computed once (occ_airbag_prepare): chord k of a body's silhouette lies
@@ -136,6 +140,9 @@ typedef struct occ_airbag_state {
   double power;        /* W, power of the pressure forces on the bodies */
   double work;         /* J, their work since the start */
   double peak_gauge;   /* Pa, peak gauge pressure */
+  double depth_scale;  /* -, the dome's depth over its nominal one (1: nominal; the bulge) */
+  double load_factor[OCC_AIRBAG_MAX_BODIES]; /* -, each body's pressure load's factor from the
+                                            * free fabric (1: none; the bulge) */
 } occ_airbag_state;
 
 /* defaults: illustrative 56 L driver bag (docs/restraints.md), N2-like gas, one 30 mm vent */
@@ -181,5 +188,10 @@ double occ_inflator_mass(const occ_airbag_params *p, double t0, double t1);
  * the bag between its front surface and the body's far (wheel-side) surface over the body's
  * silhouette, at most the bag's thickness there (bottoming), m^3 */
 double occ_airbag_intrusion(const occ_airbag_params *p, size_t i, const occ_airbag_pose *pose);
+
+/* the same against the dome deepened to depth_scale times its semi-depth, its rear panel
+ * kept (the bulge, session 5); depth_scale 1 is occ_airbag_intrusion */
+double occ_airbag_intrusion_at(const occ_airbag_params *p, size_t i, const occ_airbag_pose *pose,
+                               double depth_scale);
 
 #endif

@@ -46,6 +46,10 @@ occ_airbag_params occ_airbag_params_default(void) {
   p.vent_cd = 0.6; /* REFERENCE 11: physical orifice 0.6-0.9 */
   p.leak_area = 0.0;
   p.max_substep = 5e-5;
+  p.bulge_recovery = 0.0; /* the fixed dome (session 5: the bulge is an option, off) */
+  p.bulge_max = 1.0;
+  /* every body frees fabric when the bulge is on (the symmetric choice, docs/restraints.md) */
+  for (size_t i = 0; i < OCC_AIRBAG_MAX_BODIES; ++i) p.body[i].frees_fabric = true;
   p.nbodies = 0;
   return p;
 }
@@ -131,6 +135,10 @@ occ_status occ_airbag_prepare(occ_airbag_params *p, occ_error *err) {
   if (!(p->volume_folded > 0) || p->volume_folded >= p->volume_full)
     return occ_fail(err, OCC_ERR_INVALID, "key 'airbag.volume_folded': must be in (0, full)");
   if (!(p->max_substep > 0)) p->max_substep = 5e-5;
+  if (!(p->bulge_recovery >= 0 && p->bulge_recovery < 1))
+    return occ_fail(err, OCC_ERR_INVALID, "key 'airbag.bulge_recovery': must be in [0, 1)");
+  if (!(p->bulge_max >= 1) || !isfinite(p->bulge_max))
+    return occ_fail(err, OCC_ERR_INVALID, "key 'airbag.bulge_max': must be >= 1");
   if (p->inflator_rows >= 2) {
     p->inf_mass[0] = 0.0;
     for (size_t i = 1; i < p->inflator_rows; ++i) {
@@ -201,10 +209,26 @@ occ_status occ_airbag_step(const occ_airbag_params *p, occ_airbag_state *s, doub
 /* a point of the sagittal plane in the bag's normalized axes: u along the depth axis (in
  * semi-depths), v across it (in semi-heights). The depth axis is the bag's local x turned by
  * axis_angle about +y: (cos, -sin) in (x, z); its local z is (sin, cos). */
-static void bag_uv(const occ_airbag_params *p, double dx, double dz, double *u, double *v) {
+static void bag_uv(const occ_airbag_params *p, double sd, double dx, double dz, double *u,
+                   double *v) {
   double c = p->axis_cos, s = p->axis_sin;
-  *u = (c * dx - s * dz) / p->semi_depth;
+  *u = (c * dx - s * dz) / sd;
   *v = (s * dx + c * dz) / p->semi_height;
+}
+
+/* the dome at depth scale sc (session 5, the bulge): its rear panel stays on the module
+ * cover, its semi-depth is sc semi_depth, so its centre moves (sc - 1) semi_depth toward the
+ * occupant (-e_u, e_u = (cos, -sin) in (x, z)); sc = 1 is the nominal dome, bit for bit */
+typedef struct dome {
+  double cx, cz; /* m, (x, z) of the scaled dome's centre */
+  double sd;     /* m, its semi-depth */
+} dome;
+
+static dome dome_at(const occ_airbag_params *p, double sc) {
+  double back = (sc - 1.0) * p->semi_depth;
+  dome d = {p->center[0] - back * p->axis_cos, p->center[1] + back * p->axis_sin,
+            sc * p->semi_depth};
+  return d;
 }
 
 /* integral_0^Y sqrt(Q0 - s^2) ds for 0 <= Y (sq = sqrt(Q0)): the area under a circle's arc,
@@ -259,14 +283,14 @@ static bool in_front(double u0, double v0, double ue, double ve) {
 
 /* true when the body's ellipse cannot reach the bag: its enclosing circle lies outside the
  * bag's bounding box in the bag's axes, or wholly in front of its front panel (in_front) */
-static bool outside(const occ_airbag_params *p, const occ_airbag_body *b,
+static bool outside(const occ_airbag_params *p, const dome *g, const occ_airbag_body *b,
                     const occ_airbag_pose *pose) {
   double c = p->axis_cos, s = p->axis_sin;
-  double dx = pose->x - p->center[0], dz = pose->z - p->center[1];
+  double dx = pose->x - g->cx, dz = pose->z - g->cz;
   double r = fmax(b->semi_a, b->semi_b);
   double ua = c * dx - s * dz, va = s * dx + c * dz;
-  if (fabs(ua) >= p->semi_depth + r || fabs(va) >= p->semi_height + r) return true;
-  return in_front(ua / p->semi_depth, va / p->semi_height, r / p->semi_depth, r / p->semi_height);
+  if (fabs(ua) >= g->sd + r || fabs(va) >= p->semi_height + r) return true;
+  return in_front(ua / g->sd, va / p->semi_height, r / g->sd, r / p->semi_height);
 }
 
 /* the contact of body i with the bag: the body presses into the bag from its front (the
@@ -296,17 +320,18 @@ static bool outside(const occ_airbag_params *p, const occ_airbag_body *b,
  * Outputs (SI): vol (m^3), area A (m^2), arm = integral over A of the lever across the axis
  * from the body's centre (m^3): the moment of the axial load about the centre is -p_g arm;
  * area_v = dV_i/ds (m^2): F = -p_g (A e_u + area_v e_v). */
-static void body_contact(const occ_airbag_params *p, size_t i, const occ_airbag_pose *pose,
-                         double *vol, double *area, double *arm, double *area_v) {
+static void body_contact(const occ_airbag_params *p, const dome *g, size_t i,
+                         const occ_airbag_pose *pose, double *vol, double *area, double *arm,
+                         double *area_v, double *dvds) {
   const occ_airbag_body *b = &p->body[i];
-  *vol = *area = *arm = *area_v = 0.0;
-  if (outside(p, b, pose)) return;
+  *vol = *area = *arm = *area_v = *dvds = 0.0;
+  if (outside(p, g, b, pose)) return;
   double c = cos(pose->angle), s = sin(pose->angle);
   double u0, v0, ua, va, ub, vb;
-  bag_uv(p, pose->x - p->center[0], pose->z - p->center[1], &u0, &v0);
+  bag_uv(p, g->sd, pose->x - g->cx, pose->z - g->cz, &u0, &v0);
   /* the ellipse's semi-axis vectors, body frame to vehicle frame (rotation about +y) */
-  bag_uv(p, c * b->semi_a, -s * b->semi_a, &ua, &va);
-  bag_uv(p, s * b->semi_b, c * b->semi_b, &ub, &vb);
+  bag_uv(p, g->sd, c * b->semi_a, -s * b->semi_a, &ua, &va);
+  bag_uv(p, g->sd, s * b->semi_b, c * b->semi_b, &ub, &vb);
   /* the ellipse {(u0, v0) + A w, |w| <= 1} in (u, v): with S = A A^T its chord at v0 + dv is
    * centred at u0 + (Suv / Svv) dv, of half-length sqrt(Suu - Suv^2 / Svv) sqrt(1 - dv^2 / Svv),
    * |dv| <= sqrt(Svv) (the conditional extent of a quadratic form) */
@@ -316,7 +341,8 @@ static void body_contact(const occ_airbag_params *p, size_t i, const occ_airbag_
    * on (slope sv, hw) . (t, h)), sv across it */
   if (in_front(u0, v0, sqrt(Suu), sv)) return;
   double wn = b->width / (2.0 * p->semi_width);
-  double V = 0.0, A = 0.0, L = 0.0, G = 0.0;
+  double V = 0.0, A = 0.0, L = 0.0, G = 0.0, T = 0.0;
+  bool bulge = p->bulge_recovery > 0;
   for (int k = 0; k < NCHORD; ++k) {
     double dv = sv * p->chord_t[k], v = v0 + dv, Q0 = 1.0 - v * v;
     if (Q0 <= 0) continue;
@@ -333,6 +359,10 @@ static void body_contact(const occ_airbag_params *p, size_t i, const occ_airbag_
     L += w * wet * dv;
     /* the far end's slope dm/dv = slope - hw t / (sv h) times the rule's weight pi/N h */
     G += M_PI / NCHORD * wet * (p->chord_h[k] * slope * sv - hw * p->chord_t[k]);
+    /* the bag's whole thickness 2q over the part of the chord the body has reached (d > 0):
+     * column() is n Y1 + 2 arc(Y1) with wet = Y1 in front of the rear panel, 2 arc(Ym) with
+     * wet = 0 on it, so 2 arc(reach) = col - n wet (the bulge's dV_i / d(depth scale)) */
+    if (bulge) T += w * (col - n * wet);
   }
   /* the volume's rate for a shift of the body across the axis (in semi-heights): the columns
    * at the silhouette's moving tips less the far side's slope over the wetted area */
@@ -341,15 +371,23 @@ static void body_contact(const occ_airbag_params *p, size_t i, const occ_airbag_
   /* back to SI: dv in semi-heights (times sqrt(Svv) for the rule's t), Y in semi-widths on
    * both sides, u in semi-depths */
   double across = sv * p->semi_height * 2.0 * p->semi_width;
-  *vol = V * across * p->semi_depth;
+  *vol = V * across * g->sd;
   *area = A * across;
   *arm = L * across * p->semi_height;
-  *area_v = dV * 2.0 * p->semi_width * p->semi_depth;
+  *area_v = dV * 2.0 * p->semi_width * g->sd;
+  /* dV_i / d(depth scale) = nominal semi-depth x integral of 2q over the reached footprint */
+  *dvds = T * across * p->semi_depth;
 }
 
 double occ_airbag_intrusion(const occ_airbag_params *p, size_t i, const occ_airbag_pose *pose) {
-  double vol, area, arm, area_v;
-  body_contact(p, i, pose, &vol, &area, &arm, &area_v);
+  return occ_airbag_intrusion_at(p, i, pose, 1.0);
+}
+
+double occ_airbag_intrusion_at(const occ_airbag_params *p, size_t i, const occ_airbag_pose *pose,
+                               double depth_scale) {
+  double vol, area, arm, area_v, dvds;
+  dome g = dome_at(p, depth_scale);
+  body_contact(p, &g, i, pose, &vol, &area, &arm, &area_v, &dvds);
   return vol;
 }
 
@@ -378,15 +416,50 @@ static double available_volume(const occ_airbag_params *p, const occ_airbag_stat
 
 static double gas_R(const occ_airbag_params *p) { return OCC_GAS_R / p->molar_mass; }
 
+/* the bodies' intrusions, wetted areas and levers at the dome's current depth scale; with
+ * the bulge on (bulge_recovery k > 0, session 5) one Newton step of the scale's equation
+ *   g(sc) = V_full (sc - 1) - k sum V_i(sc) = 0,   g' = V_full - k S,  S = sum dV_i/dsc,
+ * from the last step's scale (clamped to [1, bulge_max]; g' >= (1 - k) V_full > 0, since S is
+ * at most the whole bag's V_full), the bodies' intrusion taken at the new scale to first
+ * order, and the gas's loss V_intrusion = sum V_i - V_full (sc - 1); the loads' factor
+ * phi = d(gas loss) / d(sum V_i at a fixed scale) = (1 - k) V_full / (V_full - k S) while the
+ * scale is free, 1 at bulge_max (the fabric taut) */
 static void set_intrusion(const occ_airbag_params *p, occ_airbag_state *s,
                           const occ_airbag_pose *poses) {
-  double total = 0.0;
+  double total = 0.0, S = 0.0, freed = 0.0, Sf = 0.0, dvds;
+  dome g = dome_at(p, s->depth_scale);
   /* the folded bag takes its 0.5 L whatever the bodies do: skip the quadrature until firing */
   for (size_t i = 0; i < p->nbodies && s->fired; ++i) {
-    body_contact(p, i, &poses[i], &s->intrusion[i], &s->area[i], &s->arm[i], &s->area_v[i]);
+    body_contact(p, &g, i, &poses[i], &s->intrusion[i], &s->area[i], &s->arm[i],
+                 &s->area_v[i], &dvds);
     total += s->intrusion[i];
+    S += dvds;
+    if (p->body[i].frees_fabric) freed += s->intrusion[i], Sf += dvds;
   }
   s->V_intrusion = total;
+  if (!(p->bulge_recovery > 0) || !s->fired) return;
+  double k = p->bulge_recovery, Vf = p->volume_full, sc = s->depth_scale;
+  double sn = sc - (Vf * (sc - 1.0) - k * freed) / (Vf - k * Sf);
+  if (sn < 1.0) sn = 1.0;
+  bool taut = sn >= p->bulge_max;
+  if (taut) sn = p->bulge_max;
+  for (size_t i = 0; i < p->nbodies; ++i)
+    s->load_factor[i] = taut || !p->body[i].frees_fabric ? 1.0 : 1.0 - k * (Vf - S) / (Vf - k * Sf);
+  s->V_intrusion = total + S * (sn - sc) - Vf * (sn - 1.0);
+  s->depth_scale = sn;
+}
+
+/* the bulge's scale solved at the start (init, init_full): Newton to rounding at fixed poses */
+static void settle_bulge(const occ_airbag_params *p, occ_airbag_state *s,
+                         const occ_airbag_pose *poses) {
+  s->depth_scale = 1.0;
+  for (size_t i = 0; i < OCC_AIRBAG_MAX_BODIES; ++i) s->load_factor[i] = 1.0;
+  set_intrusion(p, s, poses);
+  for (int it = 0; it < 30 && p->bulge_recovery > 0 && s->fired; ++it) {
+    double before = s->depth_scale;
+    set_intrusion(p, s, poses);
+    if (fabs(s->depth_scale - before) < 1e-14) break;
+  }
 }
 
 static void fill_gas(const occ_airbag_params *p, occ_airbag_state *s, double V, double pr,
@@ -403,7 +476,7 @@ static void fill_gas(const occ_airbag_params *p, occ_airbag_state *s, double V, 
 void occ_airbag_init(const occ_airbag_params *p, occ_airbag_state *s,
                      const occ_airbag_pose *poses) {
   memset(s, 0, sizeof *s);
-  set_intrusion(p, s, poses);
+  settle_bulge(p, s, poses);
   s->t_fired = INFINITY;
   s->V_avail = available_volume(p, s, 0.0, s->V_intrusion);
   fill_gas(p, s, s->V_avail, p->p_ambient, p->T_ambient);
@@ -414,7 +487,7 @@ void occ_airbag_init_full(const occ_airbag_params *p, occ_airbag_state *s,
   memset(s, 0, sizeof *s);
   s->fired = true;
   s->t_fired = -INFINITY; /* deployed long ago */
-  set_intrusion(p, s, poses);
+  settle_bulge(p, s, poses);
   s->V_avail = fmax(p->volume_full - s->V_intrusion, 1e-3 * p->volume_folded);
   fill_gas(p, s, s->V_avail, p0, T0);
   s->peak_gauge = fmax(0.0, p0 - p->p_ambient);
@@ -512,10 +585,14 @@ occ_status occ_airbag_step(const occ_airbag_params *p, occ_airbag_state *s, doub
     /* the gauge pressure on the wetted area, out of the bag's front (-e_u, e_u = (cos, -sin)
      * in (x, z)); its moment about the body's centre from the lever across the axis:
      * M_y = r_z F_x - r_x F_z = -p_g (lever) dA for a force along -e_u (body_contact) */
-    double f = -pg * s->area[i], fv = -pg * s->area_v[i];
+    double f = -pg * s->area[i], fv = -pg * s->area_v[i], mo = -pg * s->arm[i];
+    if (p->bulge_recovery > 0) { /* the free fabric's share (set_intrusion) */
+      double lf = s->load_factor[i];
+      f *= lf, fv *= lf, mo *= lf;
+    }
     s->force[i][0] = f * p->axis_cos + fv * p->axis_sin;
     s->force[i][1] = -f * p->axis_sin + fv * p->axis_cos;
-    s->moment[i] = -pg * s->arm[i];
+    s->moment[i] = mo;
     power += s->force[i][0] * poses[i].vx + s->force[i][1] * poses[i].vz +
              s->moment[i] * poses[i].omega;
   }

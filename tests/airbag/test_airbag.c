@@ -484,6 +484,161 @@ static void culled_contact_equals_the_full_rule(void **state) {
   assert_true(zeros > 300 && touching > 300 && near > 1000);
 }
 
+
+/* ---- the bulge (session 5): the free fabric deepens the dome -------------------------- */
+
+/* head (upper part) and chest (lower part) in a closed bag with the bulge on */
+static occ_airbag_params bulged_bag(double k, double smax, occ_airbag_pose poses[2]) {
+  occ_airbag_params p = closed_bag();
+  p.nbodies = 2;
+  p.body[0] = (occ_airbag_body){.semi_a = 0.10, .semi_b = 0.115, .width = 0.155,
+                                .frees_fabric = true, .name = "head"};
+  p.body[1] = (occ_airbag_body){.semi_a = 0.10, .semi_b = 0.15, .width = 0.30,
+                                .frees_fabric = true, .name = "chest"};
+  p.bulge_recovery = k;
+  p.bulge_max = smax;
+  assert_int_equal(occ_airbag_prepare(&p, NULL), OCC_OK);
+  poses[0] = (occ_airbag_pose){.x = -0.12, .z = -0.20, .angle = 0.4};
+  poses[1] = (occ_airbag_pose){.x = -0.14, .z = 0.12, .angle = 0.0};
+  return p;
+}
+
+/* the gas's loss L = sum V_i(sc) - V_full (sc - 1) with the scale solved by bisection of
+ * V_full (sc - 1) = k sum V_i(sc) on [1, smax] (an independent solve of the library's Newton) */
+static double ref_loss(const occ_airbag_params *p, const occ_airbag_pose *poses, double *scale) {
+  double lo = 1.0, hi = p->bulge_max;
+  for (int it = 0; it < 200; ++it) {
+    double mid = 0.5 * (lo + hi), vi = 0.0;
+    for (size_t i = 0; i < p->nbodies; ++i) vi += occ_airbag_intrusion_at(p, i, &poses[i], mid);
+    if (p->volume_full * (mid - 1.0) - p->bulge_recovery * vi < 0) lo = mid;
+    else hi = mid;
+  }
+  double sc = 0.5 * (lo + hi), vi = 0.0;
+  for (size_t i = 0; i < p->nbodies; ++i) vi += occ_airbag_intrusion_at(p, i, &poses[i], sc);
+  if (scale) *scale = sc;
+  return vi - p->volume_full * (sc - 1.0);
+}
+
+/* the redistribution conserves volume as stated: the dome deepens by k times the bodies'
+ * intrusion, the gas loses (1 - k) of it; at the fabric's limit the scale stops there */
+static void bulge_takes_back_its_share(void **state) {
+  (void)state;
+  occ_airbag_pose poses[2];
+  occ_airbag_params p = bulged_bag(0.5, 2.0, poses);
+  occ_airbag_state s;
+  occ_airbag_init_full(&p, &s, poses, 131325.0, 600.0);
+  double vi = occ_airbag_intrusion_at(&p, 0, &poses[0], s.depth_scale) +
+              occ_airbag_intrusion_at(&p, 1, &poses[1], s.depth_scale);
+  double sref, loss = ref_loss(&p, poses, &sref);
+  print_message("scale %.6f (bisection %.6f), intrusion %.3f L, gas %.3f L of %.3f L\n",
+                s.depth_scale, sref, 1e3 * vi, 1e3 * s.V, 1e3 * p.volume_full);
+  assert_true(s.depth_scale > 1.01 && s.depth_scale < 2.0);
+  assert_close(s.depth_scale, sref, 1e-9);
+  assert_close(p.volume_full * (s.depth_scale - 1.0), 0.5 * vi, 1e-9);
+  assert_close(s.V, p.volume_full - 0.5 * vi, 1e-9);
+  assert_close(s.V_intrusion, loss, 1e-9);
+  /* the fabric taut at 1 % deeper: the scale stops there, the loads are the fixed dome's */
+  p = bulged_bag(0.5, 1.01, poses);
+  occ_airbag_init_full(&p, &s, poses, 131325.0, 600.0);
+  assert_true(s.depth_scale == 1.01);
+  assert_true(s.load_factor[0] == 1.0 && s.load_factor[1] == 1.0);
+  vi = occ_airbag_intrusion_at(&p, 0, &poses[0], 1.01) + occ_airbag_intrusion_at(&p, 1, &poses[1], 1.01);
+  assert_close(s.V, 1.01 * p.volume_full - vi, 1e-9);
+  /* off (k = 0): the nominal dome */
+  p = bulged_bag(0.0, 2.0, poses);
+  occ_airbag_init_full(&p, &s, poses, 131325.0, 600.0);
+  assert_true(s.depth_scale == 1.0);
+  assert_true(s.V_intrusion == occ_airbag_intrusion(&p, 0, &poses[0]) + occ_airbag_intrusion(&p, 1, &poses[1]));
+}
+
+/* with the bulge the load on each body is still the gradient of the gas's loss, now with the
+ * dome's scale following the bodies: F_j = -p_g dL/dx_j, L from ref_loss's bisection */
+static void bulged_load_is_the_gradient_of_the_gas_loss(void **state) {
+  (void)state;
+  occ_airbag_pose poses[2];
+  occ_airbag_params p = bulged_bag(0.5, 2.0, poses);
+  occ_airbag_state s;
+  occ_airbag_init_full(&p, &s, poses, 131325.0, 600.0);
+  occ_error err = {{0}};
+  assert_int_equal(occ_airbag_step(&p, &s, 1e-4, 1e-4, poses, &err), OCC_OK);
+  double pg = s.p - p.p_ambient, h = 1e-5;
+  for (size_t j = 0; j < 2; ++j) {
+    double g[2];
+    for (int d = 0; d < 2; ++d) {
+      occ_airbag_pose a[2] = {poses[0], poses[1]}, b[2] = {poses[0], poses[1]};
+      if (d == 0) a[j].x += h, b[j].x -= h;
+      else a[j].z += h, b[j].z -= h;
+      g[d] = (ref_loss(&p, a, NULL) - ref_loss(&p, b, NULL)) / (2 * h);
+    }
+    double mag = hypot(s.force[j][0], s.force[j][1]);
+    print_message("%s: F (%.1f, %.1f) N, -p grad L (%.1f, %.1f) N, factor %.3f\n",
+                  p.body[j].name, s.force[j][0], s.force[j][1], -pg * g[0], -pg * g[1],
+                  s.load_factor[j]);
+    assert_true(s.load_factor[j] > 0.3 && s.load_factor[j] < 0.9); /* the free fabric's share */
+    /* the 24-chord rule's accuracy, as load_is_the_volume_gradient */
+    assert_true(fabs(s.force[j][0] + pg * g[0]) < 0.01 * mag);
+    assert_true(fabs(s.force[j][1] + pg * g[1]) < 0.05 * mag);
+  }
+}
+
+/* a load symmetric about the bag's axis gives no force across it: one body on the axis, and
+ * two equal bodies mirrored about it (equal loads along the axis, opposite across it) */
+static void symmetric_load_gives_no_force_across(void **state) {
+  (void)state;
+  occ_airbag_pose poses[2];
+  occ_airbag_params p = bulged_bag(0.5, 2.0, poses);
+  p.nbodies = 1;
+  p.body[0] = p.body[1];
+  assert_int_equal(occ_airbag_prepare(&p, NULL), OCC_OK);
+  occ_airbag_pose on_axis = {.x = -0.12, .z = 0.0, .angle = 0.0};
+  occ_airbag_state s;
+  occ_airbag_init_full(&p, &s, &on_axis, 131325.0, 600.0);
+  occ_error err = {{0}};
+  assert_int_equal(occ_airbag_step(&p, &s, 1e-4, 1e-4, &on_axis, &err), OCC_OK);
+  assert_true(s.depth_scale > 1.01 && s.force[0][0] < -100.0);
+  assert_true(fabs(s.force[0][1]) < 1e-9 * fabs(s.force[0][0]));
+  assert_true(fabs(s.moment[0]) < 1e-9 * fabs(s.force[0][0]));
+  p.nbodies = 2;
+  assert_int_equal(occ_airbag_prepare(&p, NULL), OCC_OK);
+  occ_airbag_pose pair[2] = {{.x = -0.12, .z = -0.15, .angle = 0.3},
+                             {.x = -0.12, .z = 0.15, .angle = -0.3}};
+  occ_airbag_init_full(&p, &s, pair, 131325.0, 600.0);
+  assert_int_equal(occ_airbag_step(&p, &s, 1e-4, 1e-4, pair, &err), OCC_OK);
+  double mag = fabs(s.force[0][0]);
+  assert_true(mag > 100.0 && s.load_factor[0] < 1.0);
+  assert_true(fabs(s.force[0][0] - s.force[1][0]) < 1e-9 * mag);
+  assert_true(fabs(s.force[0][1] + s.force[1][1]) < 1e-9 * mag);
+  assert_true(fabs(s.moment[0] + s.moment[1]) < 1e-9 * mag);
+}
+
+/* a closed bag with the bulge on still follows p V^gamma = const, and the bodies' work is the
+ * gas's energy change less the ambient share of its volume loss (adiabatic_compression) */
+static void bulged_bag_compresses_adiabatically(void **state) {
+  (void)state;
+  occ_airbag_pose poses[2];
+  occ_airbag_params p = bulged_bag(0.5, 2.0, poses);
+  p.nbodies = 1;
+  p.body[0] = p.body[1];
+  assert_int_equal(occ_airbag_prepare(&p, NULL), OCC_OK);
+  occ_airbag_pose pose = {.x = -0.30, .z = 0.02, .angle = 0.0, .vx = 4.0};
+  occ_airbag_state s;
+  occ_airbag_init_full(&p, &s, &pose, 150e3, 600.0);
+  double C = s.p * pow(s.V, p.gamma), U0 = s.U, L0 = s.V_intrusion;
+  double dt = 1e-4;
+  occ_error err = {{0}};
+  for (int k = 1; k <= 400; ++k) {
+    pose.x = -0.30 + 4.0 * k * dt;
+    assert_int_equal(occ_airbag_step(&p, &s, k * dt, dt, &pose, &err), OCC_OK);
+    assert_close(s.p * pow(s.V, p.gamma), C, 1e-9);
+  }
+  print_message("scale %.4f, factor %.3f, gas loss %.2f L (intrusion %.2f L)\n", s.depth_scale,
+                s.load_factor[0], 1e3 * s.V_intrusion, 1e3 * s.intrusion[0]);
+  assert_true(s.depth_scale > 1.03); /* it did deepen */
+  assert_close(s.V_intrusion, ref_loss(&p, &pose, NULL), 2e-3); /* one Newton step a step */
+  double expect = -((s.U - U0) - p.p_ambient * (s.V_intrusion - L0));
+  assert_close(s.work, expect, 0.005);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(choked_flow_closed_form),     cmocka_unit_test(intrusion_against_a_count),
@@ -492,6 +647,10 @@ int main(void) {
       cmocka_unit_test(bottomed_head_is_squeezed_out_over_the_top_edge),
       cmocka_unit_test(adiabatic_compression),       cmocka_unit_test(vented_bag_balances),
       cmocka_unit_test(free_deployment_fills_the_bag), cmocka_unit_test(larger_vent_cd_lowers_peak),
-      cmocka_unit_test(culled_contact_equals_the_full_rule)};
+      cmocka_unit_test(culled_contact_equals_the_full_rule),
+      cmocka_unit_test(bulge_takes_back_its_share),
+      cmocka_unit_test(bulged_load_is_the_gradient_of_the_gas_loss),
+      cmocka_unit_test(symmetric_load_gives_no_force_across),
+      cmocka_unit_test(bulged_bag_compresses_adiabatically)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
