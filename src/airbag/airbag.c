@@ -341,8 +341,7 @@ static void body_contact(const occ_airbag_params *p, const dome *g, size_t i,
    * on (slope sv, hw) . (t, h)), sv across it */
   if (in_front(u0, v0, sqrt(Suu), sv)) return;
   double wn = b->width / (2.0 * p->semi_width);
-  double V = 0.0, A = 0.0, L = 0.0, G = 0.0, T = 0.0;
-  bool bulge = p->bulge_recovery > 0;
+  double V = 0.0, A = 0.0, L = 0.0, G = 0.0;
   for (int k = 0; k < NCHORD; ++k) {
     double dv = sv * p->chord_t[k], v = v0 + dv, Q0 = 1.0 - v * v;
     if (Q0 <= 0) continue;
@@ -359,10 +358,6 @@ static void body_contact(const occ_airbag_params *p, const dome *g, size_t i,
     L += w * wet * dv;
     /* the far end's slope dm/dv = slope - hw t / (sv h) times the rule's weight pi/N h */
     G += M_PI / NCHORD * wet * (p->chord_h[k] * slope * sv - hw * p->chord_t[k]);
-    /* the bag's whole thickness 2q over the part of the chord the body has reached (d > 0):
-     * column() is n Y1 + 2 arc(Y1) with wet = Y1 in front of the rear panel, 2 arc(Ym) with
-     * wet = 0 on it, so 2 arc(reach) = col - n wet (the bulge's dV_i / d(depth scale)) */
-    if (bulge) T += w * (col - n * wet);
   }
   /* the volume's rate for a shift of the body across the axis (in semi-heights): the columns
    * at the silhouette's moving tips less the far side's slope over the wetted area */
@@ -375,8 +370,26 @@ static void body_contact(const occ_airbag_params *p, const dome *g, size_t i,
   *area = A * across;
   *arm = L * across * p->semi_height;
   *area_v = dV * 2.0 * p->semi_width * g->sd;
-  /* dV_i / d(depth scale) = nominal semi-depth x integral of 2q over the reached footprint */
-  *dvds = T * across * p->semi_depth;
+  if (p->bulge_recovery > 0) {
+    /* dV_i / d(depth scale) = nominal semi-depth x integral of the bag's whole thickness 2q
+     * over the footprint the body has reached (d > 0): a chord's column is n Y1 + 2 arc(Y1)
+     * with wet = Y1 in front of the rear panel, 2 arc(Ym) with wet = 0 on it, so its
+     * 2 arc(reach) = col - n wet; summed, V - sum w n wet with n = u0 + slope dv + hw h - 1,
+     * a second pass over the wetted chords (only with the bulge on: the fixed dome's loop
+     * stays as it was) */
+    double T = V;
+    for (int k = 0; k < NCHORD; ++k) {
+      double dv = sv * p->chord_t[k], v = v0 + dv, Q0 = 1.0 - v * v;
+      if (Q0 <= 0) continue;
+      double n = u0 + slope * dv + hw * p->chord_h[k] - 1.0;
+      if (n >= 0) continue; /* on the rear panel: wet 0 */
+      double rb = Q0 - 0.25 * n * n;
+      if (rb <= 0) continue; /* in front of the bag */
+      double sq = sqrt(Q0), Ym = wn < sq ? wn : sq, Y1 = sqrt(rb);
+      T -= p->chord_w[k] * n * (Y1 < Ym ? Y1 : Ym);
+    }
+    *dvds = T * across * p->semi_depth;
+  }
 }
 
 double occ_airbag_intrusion(const occ_airbag_params *p, size_t i, const occ_airbag_pose *pose) {
@@ -426,9 +439,20 @@ static double gas_R(const occ_airbag_params *p) { return OCC_GAS_R / p->molar_ma
  * scale is free, 1 at bulge_max (the fabric taut) */
 static void set_intrusion(const occ_airbag_params *p, occ_airbag_state *s,
                           const occ_airbag_pose *poses) {
-  double total = 0.0, S = 0.0, freed = 0.0, Sf = 0.0, dvds;
+  double total = 0.0, dvds;
+  if (!(p->bulge_recovery > 0)) { /* the fixed dome */
+    dome g = {p->center[0], p->center[1], p->semi_depth};
+    /* the folded bag takes its 0.5 L whatever the bodies do: skip the quadrature until firing */
+    for (size_t i = 0; i < p->nbodies && s->fired; ++i) {
+      body_contact(p, &g, i, &poses[i], &s->intrusion[i], &s->area[i], &s->arm[i],
+                   &s->area_v[i], &dvds);
+      total += s->intrusion[i];
+    }
+    s->V_intrusion = total;
+    return;
+  }
+  double S = 0.0, freed = 0.0, Sf = 0.0;
   dome g = dome_at(p, s->depth_scale);
-  /* the folded bag takes its 0.5 L whatever the bodies do: skip the quadrature until firing */
   for (size_t i = 0; i < p->nbodies && s->fired; ++i) {
     body_contact(p, &g, i, &poses[i], &s->intrusion[i], &s->area[i], &s->arm[i],
                  &s->area_v[i], &dvds);
@@ -437,7 +461,7 @@ static void set_intrusion(const occ_airbag_params *p, occ_airbag_state *s,
     if (p->body[i].frees_fabric) freed += s->intrusion[i], Sf += dvds;
   }
   s->V_intrusion = total;
-  if (!(p->bulge_recovery > 0) || !s->fired) return;
+  if (!s->fired) return;
   double k = p->bulge_recovery, Vf = p->volume_full, sc = s->depth_scale;
   double sn = sc - (Vf * (sc - 1.0) - k * freed) / (Vf - k * Sf);
   if (sn < 1.0) sn = 1.0;
