@@ -140,6 +140,8 @@ typedef struct occ_airbag_state {
   double power;        /* W, power of the pressure forces on the bodies */
   double work;         /* J, their work since the start */
   double peak_gauge;   /* Pa, peak gauge pressure */
+  double inf_cum_u;    /* s since firing of the last substep's end (NaN: none) */
+  double inf_cum_m;    /* kg, the inflator's cumulative mass then */
   double depth_scale;  /* -, the dome's depth over its nominal one (1: nominal; the bulge) */
   double load_factor[OCC_AIRBAG_MAX_BODIES]; /* -, each body's pressure load's factor from the
                                             * free fabric (1: none; the bulge) */

@@ -23,6 +23,12 @@
 
 enum { NCHORD = OCC_AIRBAG_NCHORD };
 
+/* the larger and the smaller of two numbers that are not NaN (the step refuses poses that are
+ * not finite, and its values are finite from them): fmax and fmin are library calls at -O2
+ * without -ffinite-math-only, on the bag's path at every step (session 5) */
+static inline double max_of(double a, double b) { return a > b ? a : b; }
+static inline double min_of(double a, double b) { return a < b ? a : b; }
+
 occ_airbag_params occ_airbag_params_default(void) {
   occ_airbag_params p;
   memset(&p, 0, sizeof p);
@@ -287,7 +293,7 @@ static bool outside(const occ_airbag_params *p, const dome *g, const occ_airbag_
                     const occ_airbag_pose *pose) {
   double c = p->axis_cos, s = p->axis_sin;
   double dx = pose->x - g->cx, dz = pose->z - g->cz;
-  double r = fmax(b->semi_a, b->semi_b);
+  double r = max_of(b->semi_a, b->semi_b);
   double ua = c * dx - s * dz, va = s * dx + c * dz;
   if (fabs(ua) >= g->sd + r || fabs(va) >= p->semi_height + r) return true;
   return in_front(ua / g->sd, va / p->semi_height, r / g->sd, r / p->semi_height);
@@ -336,7 +342,7 @@ static void body_contact(const occ_airbag_params *p, const dome *g, size_t i,
    * centred at u0 + (Suv / Svv) dv, of half-length sqrt(Suu - Suv^2 / Svv) sqrt(1 - dv^2 / Svv),
    * |dv| <= sqrt(Svv) (the conditional extent of a quadratic form) */
   double Suu = ua * ua + ub * ub, Suv = ua * va + ub * vb, Svv = va * va + vb * vb;
-  double sv = sqrt(Svv), slope = Suv / Svv, hw = sqrt(fmax(0.0, Suu - Suv * Suv / Svv));
+  double sv = sqrt(Svv), slope = Suv / Svv, hw = sqrt(max_of(0.0, Suu - Suv * Suv / Svv));
   /* the ellipse's own extents: |slope dv + hw h| <= sqrt(Suu) along the axis (Cauchy-Schwarz
    * on (slope sv, hw) . (t, h)), sv across it */
   if (in_front(u0, v0, sqrt(Suu), sv)) return;
@@ -421,8 +427,8 @@ static double available_volume(const occ_airbag_params *p, const occ_airbag_stat
     cap += (p->volume_full - p->volume_folded) * unfold_fraction(u);
   }
   double room = p->volume_full - vi;
-  double v = fmin(cap, room);
-  return fmax(v, 1e-3 * p->volume_folded); /* never squeezed to nothing */
+  double v = min_of(cap, room);
+  return max_of(v, 1e-3 * p->volume_folded); /* never squeezed to nothing */
 }
 
 /* ---- state ------------------------------------------------------------------------- */
@@ -500,6 +506,7 @@ static void fill_gas(const occ_airbag_params *p, occ_airbag_state *s, double V, 
 void occ_airbag_init(const occ_airbag_params *p, occ_airbag_state *s,
                      const occ_airbag_pose *poses) {
   memset(s, 0, sizeof *s);
+  s->inf_cum_u = NAN;
   settle_bulge(p, s, poses);
   s->t_fired = INFINITY;
   s->V_avail = available_volume(p, s, 0.0, s->V_intrusion);
@@ -509,6 +516,7 @@ void occ_airbag_init(const occ_airbag_params *p, occ_airbag_state *s,
 void occ_airbag_init_full(const occ_airbag_params *p, occ_airbag_state *s,
                           const occ_airbag_pose *poses, double p0, double T0) {
   memset(s, 0, sizeof *s);
+  s->inf_cum_u = NAN;
   s->fired = true;
   s->t_fired = -INFINITY; /* deployed long ago */
   settle_bulge(p, s, poses);
@@ -524,7 +532,13 @@ static void substep(const occ_airbag_params *p, occ_airbag_state *s, double ta, 
   double g = p->gamma, R = gas_R(p), cv = R / (g - 1.0), cp = g * cv;
   double dm_in = 0.0, Tin = p->T_ambient;
   if (s->fired && isfinite(s->t_fired)) {
-    dm_in = occ_inflator_mass(p, ta - s->t_fired, tb - s->t_fired);
+    /* occ_inflator_mass(p, ta - t_fired, tb - t_fired), the substep's start taken from the
+     * last substep's end when it is the same time (bit for bit: the same expression) */
+    double ua = ta - s->t_fired, ub = tb - s->t_fired;
+    double ca = ua == s->inf_cum_u ? s->inf_cum_m : inflator_cum(p, ua);
+    double cb = inflator_cum(p, ub);
+    s->inf_cum_u = ub, s->inf_cum_m = cb;
+    dm_in = cb - ca;
     Tin = inflator_temp(p, 0.5 * (ta + tb) - s->t_fired);
   }
   double h = tb - ta;
@@ -558,7 +572,7 @@ static void substep(const occ_airbag_params *p, occ_airbag_state *s, double ta, 
     Vn = Vb;
   } else {
     double Vsoft = Va * pow(pb / p->p_ambient, 1.0 / g); /* p Va^g = p_a Vsoft^g */
-    Vn = fmin(Vb, Vsoft);
+    Vn = min_of(Vb, Vsoft);
   }
   double U0 = s->U;
   if (Vn != Va) s->U *= pow(Va / Vn, g - 1.0); /* isentropic: U V^(g-1) constant */
@@ -602,7 +616,7 @@ occ_status occ_airbag_step(const occ_airbag_params *p, occ_airbag_state *s, doub
   s->V_avail = available_volume(p, s, t, s->V_intrusion);
   if (!isfinite(s->p) || !isfinite(s->T) || !(s->m > 0))
     return occ_fail(err, OCC_ERR_DIVERGED, "airbag gas: state not finite at t = %g s", t);
-  double pg = fmax(0.0, s->p - p->p_ambient);
+  double pg = max_of(0.0, s->p - p->p_ambient);
   if (pg > s->peak_gauge) s->peak_gauge = pg;
   double power = 0.0;
   for (size_t i = 0; i < p->nbodies; ++i) {
