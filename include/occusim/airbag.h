@@ -30,7 +30,13 @@
  * moving ends less the far side's slope over A (airbag.c, body_contact), so a body on the
  * bag's upper part is pushed up and out along the front panel's normal; F = -p_g (A e_u +
  * area_v e_v), M_y = -p_g integral_A (lever across the axis) dA. The pressure's work on a
- * translating body is -integral p_g dV_i (energy accounted for). Frame and signs as the engine (mechanics.h, SAE J211): vehicle frame,
+ * translating body is -integral p_g dV_i (energy accounted for).
+ * The bulge (session 5; an option, bulge_recovery k > 0, off by default): the dome's depth is
+ * scaled by sc >= 1 (rear panel kept) so that V_full (sc - 1) = k sum_j c_j V_j(sc), at most
+ * bulge_max; the gas loses L = sum_j V_j(sc) - V_full (sc - 1), and the loads are its
+ * gradient, F_j = -p_g dL/dx_j = phi_j times the fixed-scale load, phi_j = 1 - c_j k (V_full -
+ * S) / (V_full - k S_f) (S = sum dV_j/dsc, S_f over the bodies that free fabric, c_j =
+ * frees_fabric); docs/restraints.md section 4. Frame and signs as the engine (mechanics.h, SAE J211): vehicle frame,
  * x forward, z down (m); angles and moments about +y (a positive angle turns +x toward -z);
  * a body's local (lx, lz) is at (x + cos a lx + sin a lz, z - sin a lx + cos a lz).
  * Parameters are built once (occ_airbag_prepare) and read-only; the state is one per run. */

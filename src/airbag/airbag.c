@@ -302,21 +302,23 @@ static bool outside(const occ_airbag_params *p, const dome *g, const occ_airbag_
 /* the contact of body i with the bag: the body presses into the bag from its front (the
  * occupant's side, u = -1) and the fabric wraps its far (wheel-side) surface. In the bag's
  * normalized axes (u along the depth axis toward the wheel, v across it in the sagittal
- * plane, Y = y / semi_width laterally) the bag at (v, Y) spans u in [-q, q],
- * q = sqrt(1 - v^2 - Y^2); the body's silhouette at v reaches u = m(v), the far end of its
- * chord. The gas loses the column from the front to the body, of length (in u)
- *   d(v, Y) = clamp(m + q, 0, 2 q)
+ * plane, Y = y / semi_width laterally) the dome at (v, Y) spans u in [1 - 2q, 1] (its rear
+ * panel at u = 1), q = sqrt(1 - v^2 - Y^2); the body's silhouette at v reaches u = m(v), the
+ * far end of its chord. The gas loses the column from the front to the body, of length (in u)
+ *   d(v, Y) = clamp(m - (1 - 2q), 0, 2 q)
  * (0 when the body has not reached the front there, 2 q when it has squeezed the bag to
  * nothing against its back: bottoming), over |Y| <= width / (2 semi_width). The gauge
- * pressure acts on the body through the fabric where 0 < m + q < 2 q (the wetted area A),
+ * pressure acts on the body through the fabric where 0 < d < 2 q (the wetted area A),
  * along the depth axis out of the bag's front: F = -p_g A e_u; since dV_i / d(u shift) = A
  * exactly, its work is -integral p_g dV_i for the motion along the axis. Across v the
  * ellipse's chords are integrated with the chord rule of occ_airbag_prepare; across Y in
- * closed form (arc_area): with Q0 = 1 - v^2, Yb = sqrt(Q0 - m^2) (where m + q = 0 for
- * m < 0, or m + q = 2 q for m > 0), Y1 = min(Yb, Ym), Ym = min(width / (2 semi_width),
- * sqrt(Q0)):
- *   integral_0^Ym d dY = m Y1 + arc(Y1) (+ 2 (arc(Ym) - arc(Y1)) where m > 0, bottomed),
- *   wetted length Y1.
+ * closed form (arc_area, column): with n = m - 1 (how far the far end is short of the rear
+ * panel), Q0 = 1 - v^2, Ym = min(width / (2 semi_width), sqrt(Q0)): for n >= 0 (bottomed)
+ * integral_0^Ym d dY = 2 arc(Ym), wetted length 0; for n < 0 the front is reached where
+ * 2q > -n, Y < Y1 = min(sqrt(Q0 - n^2 / 4), Ym): integral = n Y1 + 2 arc(Y1), wetted length
+ * Y1.
+ * The dome g may be deepened by the bulge (dome_at): its centre and semi-depth replace the
+ * nominal ones, and *dvds = dV_i / d(depth scale) (only with the bulge on; else 0).
  * Across the axis the load is the volume's gradient too: for a shift of the body by s along
  * e_v, dV_i/ds = C(top tip) - C(bottom tip) - integral over A of dm/dv (Leibniz: the columns
  * at the silhouette's moving ends, less the far side's slope), F_v = -p_g dV_i/ds; for a body
