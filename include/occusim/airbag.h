@@ -30,7 +30,13 @@
  * moving ends less the far side's slope over A (airbag.c, body_contact), so a body on the
  * bag's upper part is pushed up and out along the front panel's normal; F = -p_g (A e_u +
  * area_v e_v), M_y = -p_g integral_A (lever across the axis) dA. The pressure's work on a
- * translating body is -integral p_g dV_i (energy accounted for). Frame and signs as the engine (mechanics.h, SAE J211): vehicle frame,
+ * translating body is -integral p_g dV_i (energy accounted for).
+ * The bulge (session 5; an option, bulge_recovery k > 0, off by default): the dome's depth is
+ * scaled by sc >= 1 (rear panel kept) so that V_full (sc - 1) = k sum_j c_j V_j(sc), at most
+ * bulge_max; the gas loses L = sum_j V_j(sc) - V_full (sc - 1), and the loads are its
+ * gradient, F_j = -p_g dL/dx_j = phi_j times the fixed-scale load, phi_j = 1 - c_j k (V_full -
+ * S) / (V_full - k S_f) (S = sum dV_j/dsc, S_f over the bodies that free fabric, c_j =
+ * frees_fabric); docs/restraints.md section 4. Frame and signs as the engine (mechanics.h, SAE J211): vehicle frame,
  * x forward, z down (m); angles and moments about +y (a positive angle turns +x toward -z);
  * a body's local (lx, lz) is at (x + cos a lx + sin a lz, z - sin a lx + cos a lz).
  * Parameters are built once (occ_airbag_prepare) and read-only; the state is one per run. */
@@ -55,6 +61,7 @@ typedef struct occ_airbag_body {
   double semi_a;  /* m, semi-axis along the body's local x axis */
   double semi_b;  /* m, semi-axis along the body's local z axis */
   double width;   /* m, lateral width (y), centred on the bag's mid-plane */
+  bool frees_fabric; /* its intrusion frees the fabric that deepens the dome (the bulge) */
   char name[16];  /* "head", "chest" */
 } occ_airbag_body;
 
@@ -88,6 +95,9 @@ typedef struct occ_airbag_params {
   double vent_cd;        /* -, vent discharge coefficient (restraint.vent_cd) */
   double leak_area;      /* m^2, effective fabric leakage area (discharge included); 0 none */
   double max_substep;    /* s, largest gas substep (default 50 us) */
+  double bulge_recovery; /* -, k in [0, 1): the share of the bodies' intrusion the free fabric
+                          * takes back by deepening the dome (session 5; 0: the fixed dome) */
+  double bulge_max;      /* -, >= 1, the depth scale at which the fabric is taut */
   size_t nbodies;        /* bodies that can enter the bag */
   occ_airbag_body body[OCC_AIRBAG_MAX_BODIES]; /* their shapes */
   /* the chord rule, computed once (occ_airbag_prepare): chord k of a body's silhouette lies
@@ -136,6 +146,11 @@ typedef struct occ_airbag_state {
   double power;        /* W, power of the pressure forces on the bodies */
   double work;         /* J, their work since the start */
   double peak_gauge;   /* Pa, peak gauge pressure */
+  double inf_cum_u;    /* s since firing of the last substep's end (NaN: none) */
+  double inf_cum_m;    /* kg, the inflator's cumulative mass then */
+  double depth_scale;  /* -, the dome's depth over its nominal one (1: nominal; the bulge) */
+  double load_factor[OCC_AIRBAG_MAX_BODIES]; /* -, each body's pressure load's factor from the
+                                            * free fabric (1: none; the bulge) */
 } occ_airbag_state;
 
 /* defaults: illustrative 56 L driver bag (docs/restraints.md), N2-like gas, one 30 mm vent */
@@ -189,5 +204,10 @@ double occ_inflator_mass(const occ_airbag_params *p, double t0, double t1);
  * the bag between its front surface and the body's far (wheel-side) surface over the body's
  * silhouette, at most the bag's thickness there (bottoming), m^3 */
 double occ_airbag_intrusion(const occ_airbag_params *p, size_t i, const occ_airbag_pose *pose);
+
+/* the same against the dome deepened to depth_scale times its semi-depth, its rear panel
+ * kept (the bulge, session 5); depth_scale 1 is occ_airbag_intrusion */
+double occ_airbag_intrusion_at(const occ_airbag_params *p, size_t i, const occ_airbag_pose *pose,
+                               double depth_scale);
 
 #endif
