@@ -28,96 +28,122 @@ void occ_mbd_kinematics(const occ_mbd_model *m, occ_mbd_state *s) {
   memcpy(in->kin_q, s->q, nq);
   memcpy(in->kin_q + m->nv, s->qd, nq);
   in->kin_valid = true;
-  for (int i = 0; i < m->nbody; ++i) {
-    int p = m->body_parent[i];
+  // the model's and the state's arrays in locals (session 5: the loop reloaded them per
+  // body); every expression below is the one it replaced, in the same order, so the
+  // results are bit for bit those of the loop before (channels cmp equal)
+  const int nb = m->nbody;
+  const int *restrict parent = m->body_parent, *restrict jtype = m->jnt_type;
+  const int *restrict dofadr = m->jnt_dofadr;
+  const double *restrict ppoint = m->jnt_ppoint, *restrict cpoint = m->jnt_cpoint;
+  const double *restrict angle0 = m->jnt_angle0, *restrict axis = m->jnt_axis;
+  const double *restrict bcom = m->body_com, *restrict bmass = m->body_mass;
+  const double *restrict binertia = m->body_inertia;
+  const double *restrict qa = s->q, *restrict qda = s->qd;
+  double *restrict xpos = s->xpos, *restrict xang = s->xang, *restrict xcs = s->xcs;
+  double *restrict cvel = s->cvel, *restrict Sa = in->S, *restrict cba = in->cb;
+  double *restrict Iwa = in->Iw;
+  for (int i = 0; i < nb; ++i) {
+    int p = parent[i], type = jtype[i];
     // the parent's frame (the vehicle's for roots)
-    double op[2] = {0.0, 0.0}, cp = 1.0, sp = 0.0, thp = 0.0;
+    double op0 = 0.0, op1 = 0.0, cp = 1.0, sp = 0.0, thp = 0.0;
     double vp[3] = {0.0, 0.0, 0.0};
     if (p >= 0) {
-      op[0] = s->xpos[2 * p];
-      op[1] = s->xpos[2 * p + 1];
-      cp = s->xcs[2 * p];
-      sp = s->xcs[2 * p + 1];
-      thp = s->xang[p];
-      vp[0] = s->cvel[3 * p];
-      vp[1] = s->cvel[3 * p + 1];
-      vp[2] = s->cvel[3 * p + 2];
+      op0 = xpos[2 * p];
+      op1 = xpos[2 * p + 1];
+      cp = xcs[2 * p];
+      sp = xcs[2 * p + 1];
+      thp = xang[p];
+      vp[0] = cvel[3 * p];
+      vp[1] = cvel[3 * p + 1];
+      vp[2] = cvel[3 * p + 2];
     }
-    // the joint point on the parent, in the vehicle frame
-    double jp[2];
-    rot(cp, sp, m->jnt_ppoint + 2 * i, jp);
-    jp[0] += op[0];
-    jp[1] += op[1];
-    const double *q = s->q + m->jnt_dofadr[i];
-    const double *qd = s->qd + m->jnt_dofadr[i];
-    double *S = in->S + 9 * i;
-    double th = thp + m->jnt_angle0[i];
-    double jc[2] = {jp[0], jp[1]}; /* the joint point on the child */
-    double vt[3] = {0.0, 0.0, 0.0}, vr[3] = {0.0, 0.0, 0.0}; /* S qd: translation, rotation */
-    switch (m->jnt_type[i]) {
+    // the joint point on the parent, in the vehicle frame: R(theta_p) ppoint + o_p
+    const double *pp = ppoint + 2 * i;
+    double jc0 = (cp * pp[0] + sp * pp[1]) + op0; /* the joint point on the child */
+    double jc1 = (-sp * pp[0] + cp * pp[1]) + op1;
+    const double *q = qa + dofadr[i];
+    const double *qd = qda + dofadr[i];
+    double *S = Sa + 9 * i;
+    double th = thp + angle0[i];
+    double *v = cvel + 3 * i;
+    double *cb = cba + 3 * i;
+    double c, sn;
+    switch (type) {
     case OCC_MBD_JOINT_FREE: {
       // translations along the parent's axes, then a rotation about the child point
-      double u[2] = {q[0], q[1]}, du[2];
-      rot(cp, sp, u, du);
-      jc[0] += du[0];
-      jc[1] += du[1];
+      jc0 += cp * q[0] + sp * q[1];
+      jc1 += -sp * q[0] + cp * q[1];
       th += q[2];
       S[0] = 0.0, S[1] = cp, S[2] = -sp;
       S[3] = 0.0, S[4] = sp, S[5] = cp;
-      S[6] = 1.0, S[7] = -jc[1], S[8] = jc[0];
+      S[6] = 1.0, S[7] = -jc1, S[8] = jc0;
+      double vt[3], vr[3]; /* S qd: translation, rotation */
       for (int k = 0; k < 3; ++k) {
         vt[k] = S[k] * qd[0] + S[3 + k] * qd[1];
         vr[k] = S[6 + k] * qd[2];
       }
+      for (int k = 0; k < 3; ++k) v[k] = vp[k] + vt[k] + vr[k];
+      // c_i = v_p x v_i + vt x vr
+      double extra[3];
+      occ_sp_crm(vp, v, cb);
+      occ_sp_crm(vt, vr, extra);
+      for (int k = 0; k < 3; ++k) cb[k] += extra[k];
+      occ_sincos(th, &sn, &c);
       break;
     }
-    case OCC_MBD_JOINT_REVOLUTE:
+    case OCC_MBD_JOINT_REVOLUTE: {
       th += q[0];
-      S[0] = 1.0, S[1] = -jc[1], S[2] = jc[0];
-      for (int k = 0; k < 3; ++k) vr[k] = S[k] * qd[0];
+      S[0] = 1.0, S[1] = -jc1, S[2] = jc0;
+      // v = v_p + 0 + S qd (S[0] qd = qd: a product by 1 is exact)
+      v[0] = vp[0] + 0.0 + qd[0];
+      v[1] = vp[1] + 0.0 + S[1] * qd[0];
+      v[2] = vp[2] + 0.0 + S[2] * qd[0];
+      occ_sp_crm(vp, v, cb);
+      occ_sincos(th, &sn, &c);
       break;
+    }
     case OCC_MBD_JOINT_PRISMATIC: {
-      double ax[2];
-      rot(cp, sp, m->jnt_axis + 2 * i, ax);
-      jc[0] += q[0] * ax[0];
-      jc[1] += q[0] * ax[1];
-      S[0] = 0.0, S[1] = ax[0], S[2] = ax[1];
-      for (int k = 0; k < 3; ++k) vt[k] = S[k] * qd[0];
+      const double *ax = axis + 2 * i;
+      double ax0 = cp * ax[0] + sp * ax[1], ax1 = -sp * ax[0] + cp * ax[1];
+      jc0 += q[0] * ax0;
+      jc1 += q[0] * ax1;
+      S[0] = 0.0, S[1] = ax0, S[2] = ax1;
+      for (int k = 0; k < 3; ++k) v[k] = vp[k] + S[k] * qd[0] + 0.0;
+      occ_sp_crm(vp, v, cb);
+      occ_sincos(th, &sn, &c);
       break;
     }
     default: /* FIXED */
+      for (int k = 0; k < 3; ++k) v[k] = vp[k] + 0.0 + 0.0;
+      occ_sp_crm(vp, v, cb);
+      // the parent's angle unchanged (angle0 = 0, the builder's load-cell splits): its
+      // cosine and sine, which occ_sincos gave of these very bits
+      if (p >= 0 && th == thp && signbit(th) == signbit(thp)) {
+        c = cp, sn = sp;
+      } else {
+        occ_sincos(th, &sn, &c);
+      }
       break;
     }
     // the body's pose: origin = child joint point - R(theta) child_point
-    double c, sn, cpt[2];
-    occ_sincos(th, &sn, &c);
-    rot(c, sn, m->jnt_cpoint + 2 * i, cpt);
-    s->xang[i] = th;
-    s->xcs[2 * i] = c;
-    s->xcs[2 * i + 1] = sn;
-    s->xpos[2 * i] = jc[0] - cpt[0];
-    s->xpos[2 * i + 1] = jc[1] - cpt[1];
-    // velocity and velocity-product acceleration c_i = v_p x v_i (+ vt x vr for FREE)
-    double *v = s->cvel + 3 * i;
-    for (int k = 0; k < 3; ++k) v[k] = vp[k] + vt[k] + vr[k];
-    double *cb = in->cb + 3 * i;
-    occ_sp_crm(vp, v, cb);
-    if (m->jnt_type[i] == OCC_MBD_JOINT_FREE) {
-      double extra[3];
-      occ_sp_crm(vt, vr, extra);
-      for (int k = 0; k < 3; ++k) cb[k] += extra[k];
-    }
+    const double *cpt = cpoint + 2 * i;
+    xang[i] = th;
+    xcs[2 * i] = c;
+    xcs[2 * i + 1] = sn;
+    double x0 = jc0 - (c * cpt[0] + sn * cpt[1]);
+    double x1 = jc1 - (-sn * cpt[0] + c * cpt[1]);
+    xpos[2 * i] = x0;
+    xpos[2 * i + 1] = x1;
     // spatial inertia at the vehicle origin (docs/mechanics.md):
     // [[Ic + m|c|^2, m cz, -m cx], [m cz, m, 0], [-m cx, 0, m]]
-    double com[2];
-    rot(c, sn, m->body_com + 2 * i, com);
-    com[0] += s->xpos[2 * i];
-    com[1] += s->xpos[2 * i + 1];
-    double mass = m->body_mass[i];
-    double *I = in->Iw + 9 * i;
-    I[0] = m->body_inertia[i] + mass * (com[0] * com[0] + com[1] * com[1]);
-    I[1] = I[3] = mass * com[1];
-    I[2] = I[6] = -mass * com[0];
+    const double *bc = bcom + 2 * i;
+    double com0 = (c * bc[0] + sn * bc[1]) + x0;
+    double com1 = (-sn * bc[0] + c * bc[1]) + x1;
+    double mass = bmass[i];
+    double *I = Iwa + 9 * i;
+    I[0] = binertia[i] + mass * (com0 * com0 + com1 * com1);
+    I[1] = I[3] = mass * com1;
+    I[2] = I[6] = -mass * com0;
     I[4] = I[8] = mass;
     I[5] = I[7] = 0.0;
   }
