@@ -165,35 +165,86 @@ static void aba(const occ_mbd_model *m, occ_mbd_state *s, const double *tau, dou
       }
     }
   }
-  // pass 2: from the leaves to the root, project each articulated body onto its parent
+  // pass 2: from the leaves to the root, project each articulated body onto its parent.
+  // Session 5: a body's articulated inertia and bias in locals (the parent's updates no
+  // longer force them to be read again) and a revolute joint's S[0] = 1 not multiplied by
+  // (a product by 1 is exact): the same operations on the same values otherwise, in the same
+  // order, so the accelerations are bit for bit those of before
+  {
+  const int *restrict jndof = m->jnt_ndof, *restrict jdofadr = m->jnt_dofadr;
+  const int *restrict jtype = m->jnt_type, *restrict parent = m->body_parent;
+  double *restrict IAa = in->IA, *restrict pAa = in->pA;
+  const double *restrict cba = in->cb, *restrict Sa = in->S;
+  const double *restrict qapp = s->qfrc_applied, *restrict qpas = s->qfrc_passive;
   for (int i = nb - 1; i >= 0; --i) {
-    int n = m->jnt_ndof[i], adr = m->jnt_dofadr[i], p = m->body_parent[i];
-    double *IA = in->IA + 9 * i, *pA = in->pA + 3 * i;
-    const double *S = in->S + 9 * i;
+    int n = jndof[i], adr = jdofadr[i], p = parent[i];
+    double *IA = IAa + 9 * i, *pA = pAa + 3 * i;
+    const double *S = Sa + 9 * i;
     double *U = in->U + 9 * i, *Dinv = in->Dinv + 9 * i, *u = in->uu + 3 * i;
-    double tq0 = n > 0 ? (tau ? tau[adr] : 0.0) + s->qfrc_applied[adr] + s->qfrc_passive[adr] : 0.0;
     if (n == 1) {
       // one dof (revolute, prismatic): U = IA s, D = s.U, u = tau - s.pA
-      occ_sp_mul(IA, S, U);
-      double D = occ_sp_dot(S, U) + (arm ? arm[adr] : 0.0);
+      double tq0 = ((tau ? tau[adr] : 0.0) + qapp[adr]) + qpas[adr];
+      const double A0 = IA[0], A1 = IA[1], A2 = IA[2], A3 = IA[3], A4 = IA[4], A5 = IA[5];
+      const double A6 = IA[6], A7 = IA[7], A8 = IA[8];
+      const double P0 = pA[0], P1 = pA[1], P2 = pA[2];
+      const double S1 = S[1], S2 = S[2];
+      double U0, U1, U2, D, sp;
+      if (jtype[i] == OCC_MBD_JOINT_REVOLUTE) { /* S[0] = 1 (kinematics.c) */
+        U0 = (A0 + A1 * S1) + A2 * S2;
+        U1 = (A3 + A4 * S1) + A5 * S2;
+        U2 = (A6 + A7 * S1) + A8 * S2;
+        D = (U0 + S1 * U1) + S2 * U2;
+        sp = (P0 + S1 * P1) + S2 * P2;
+      } else {
+        const double S0 = S[0];
+        U0 = (A0 * S0 + A1 * S1) + A2 * S2;
+        U1 = (A3 * S0 + A4 * S1) + A5 * S2;
+        U2 = (A6 * S0 + A7 * S1) + A8 * S2;
+        D = (S0 * U0 + S1 * U1) + S2 * U2;
+        sp = (S0 * P0 + S1 * P1) + S2 * P2;
+      }
+      D += arm ? arm[adr] : 0.0;
+      U[0] = U0, U[1] = U1, U[2] = U2;
       double Di = D > 0.0 ? 1.0 / D : 0.0;
       Dinv[0] = Di;
-      u[0] = tq0 - occ_sp_dot(S, pA);
+      double u0 = tq0 - sp;
+      u[0] = u0;
       if (p >= 0) {
         // parent += IA - U U^T / D (symmetric) and pA + IA c + U (u - U.c) / D
-        const double *c = in->cb + 3 * i;
-        double IAc[3];
-        occ_sp_mul(IA, c, IAc);
-        double w = (u[0] - occ_sp_dot(U, c)) * Di;
-        double *IP = in->IA + 9 * p, *pP = in->pA + 3 * p;
-        for (int r = 0; r < 3; ++r) {
-          for (int q = r; q < 3; ++q) {
-            double v = IA[3 * r + q] - U[r] * U[q] * Di;
-            IP[3 * r + q] += v;
-            if (q != r) IP[3 * q + r] += v;
-          }
-          pP[r] += pA[r] + IAc[r] + U[r] * w;
-        }
+        const double *c = cba + 3 * i;
+        const double c0 = c[0], c1 = c[1], c2 = c[2];
+        double IAc0 = (A0 * c0 + A1 * c1) + A2 * c2;
+        double IAc1 = (A3 * c0 + A4 * c1) + A5 * c2;
+        double IAc2 = (A6 * c0 + A7 * c1) + A8 * c2;
+        double w = (u0 - ((U0 * c0 + U1 * c1) + U2 * c2)) * Di;
+        double *IP = IAa + 9 * p, *pP = pAa + 3 * p;
+        double v00 = A0 - U0 * U0 * Di, v01 = A1 - U0 * U1 * Di, v02 = A2 - U0 * U2 * Di;
+        double v11 = A4 - U1 * U1 * Di, v12 = A5 - U1 * U2 * Di, v22 = A8 - U2 * U2 * Di;
+        IP[0] += v00, IP[1] += v01, IP[3] += v01, IP[2] += v02, IP[6] += v02;
+        IP[4] += v11, IP[5] += v12, IP[7] += v12, IP[8] += v22;
+        pP[0] += P0 + IAc0 + U0 * w;
+        pP[1] += P1 + IAc1 + U1 * w;
+        pP[2] += P2 + IAc2 + U2 * w;
+      }
+      continue;
+    }
+    if (n == 0) {
+      // a fixed joint passes everything on: parent IA += IA, pA += pA + IA c
+      if (p >= 0) {
+        const double A0 = IA[0], A1 = IA[1], A2 = IA[2], A3 = IA[3], A4 = IA[4], A5 = IA[5];
+        const double A6 = IA[6], A7 = IA[7], A8 = IA[8];
+        const double *c = cba + 3 * i;
+        const double c0 = c[0], c1 = c[1], c2 = c[2];
+        double Iac0 = A0 * c0 + A1 * c1 + A2 * c2;
+        double Iac1 = A3 * c0 + A4 * c1 + A5 * c2;
+        double Iac2 = A6 * c0 + A7 * c1 + A8 * c2;
+        const double P0 = pA[0], P1 = pA[1], P2 = pA[2];
+        double *IP = IAa + 9 * p, *pP = pAa + 3 * p;
+        IP[0] += A0, IP[1] += A1, IP[2] += A2, IP[3] += A3, IP[4] += A4, IP[5] += A5;
+        IP[6] += A6, IP[7] += A7, IP[8] += A8;
+        pP[0] += P0 + Iac0;
+        pP[1] += P1 + Iac1;
+        pP[2] += P2 + Iac2;
       }
       continue;
     }
@@ -206,7 +257,7 @@ static void aba(const occ_mbd_model *m, occ_mbd_state *s, const double *tau, dou
       for (int k = 0; k < 3; ++k) occ_sp_mul(IA, S + 3 * k, U + 3 * k);
       for (int k = 0; k < 3; ++k) {
         for (int l = 0; l < 3; ++l) D[3 * k + l] = occ_sp_dot(S + 3 * k, U + 3 * l);
-        u[k] = (tau ? tau[adr + k] : 0.0) + s->qfrc_applied[adr + k] + s->qfrc_passive[adr + k] -
+        u[k] = (tau ? tau[adr + k] : 0.0) + qapp[adr + k] + qpas[adr + k] -
                occ_sp_dot(S + 3 * k, pA);
         if (arm) D[4 * k] += arm[adr + k];
       }
@@ -227,38 +278,48 @@ static void aba(const occ_mbd_model *m, occ_mbd_state *s, const double *tau, dou
           for (int r = 0; r < 3; ++r) pa[r] += W[3 * k + r] * u[k];
       }
     }
-    // a fixed joint passes everything on: Ia = IA, pa = pA (+ Ia c)
     if (p >= 0) {
       double Iac[3];
-      occ_sp_mul(Ia, in->cb + 3 * i, Iac);
-      for (int r = 0; r < 9; ++r) in->IA[9 * p + r] += Ia[r];
-      for (int r = 0; r < 3; ++r) in->pA[3 * p + r] += pa[r] + Iac[r];
+      occ_sp_mul(Ia, cba + 3 * i, Iac);
+      for (int r = 0; r < 9; ++r) IAa[9 * p + r] += Ia[r];
+      for (int r = 0; r < 3; ++r) pAa[3 * p + r] += pa[r] + Iac[r];
     }
   }
   // pass 3: accelerations from the root, with the field as the base acceleration
+  double *restrict cacc = s->cacc;
   for (int i = 0; i < nb; ++i) {
-    int n = m->jnt_ndof[i], adr = m->jnt_dofadr[i], p = m->body_parent[i];
-    const double *ap = p >= 0 ? s->cacc + 3 * p : a0;
-    double *a = s->cacc + 3 * i;
-    for (int r = 0; r < 3; ++r) a[r] = ap[r] + in->cb[3 * i + r];
+    int n = jndof[i], adr = jdofadr[i], p = parent[i];
+    const double *ap = p >= 0 ? cacc + 3 * p : a0;
+    double *a = cacc + 3 * i;
+    const double *c = cba + 3 * i;
+    double a0i = ap[0] + c[0], a1i = ap[1] + c[1], a2i = ap[2] + c[2];
     if (n == 1) {
-      const double *S = in->S + 9 * i;
-      double x = (in->uu[3 * i] - occ_sp_dot(in->U + 9 * i, a)) * in->Dinv[9 * i];
+      const double *S = Sa + 9 * i, *U = in->U + 9 * i;
+      double x = (in->uu[3 * i] - ((U[0] * a0i + U[1] * a1i) + U[2] * a2i)) * in->Dinv[9 * i];
       qdd[adr] = x;
-      a[0] += S[0] * x, a[1] += S[1] * x, a[2] += S[2] * x;
+      if (jtype[i] == OCC_MBD_JOINT_REVOLUTE) /* S[0] = 1 */
+        a0i += x;
+      else
+        a0i += S[0] * x;
+      a1i += S[1] * x, a2i += S[2] * x;
     } else if (n == 3) {
-      const double *S = in->S + 9 * i, *U = in->U + 9 * i, *Dinv = in->Dinv + 9 * i;
+      const double *S = Sa + 9 * i, *U = in->U + 9 * i, *Dinv = in->Dinv + 9 * i;
       const double *u = in->uu + 3 * i;
-      double rhs[3];
-      for (int k = 0; k < n; ++k) rhs[k] = u[k] - occ_sp_dot(U + 3 * k, a);
-      for (int k = 0; k < n; ++k) {
-        double x = 0.0;
-        for (int l = 0; l < n; ++l) x += Dinv[3 * k + l] * rhs[l];
-        qdd[adr + k] = x;
+      double ai[3] = {a0i, a1i, a2i}, rhs[3], x[3];
+      for (int k = 0; k < 3; ++k) rhs[k] = u[k] - occ_sp_dot(U + 3 * k, ai);
+      for (int k = 0; k < 3; ++k) {
+        x[k] = 0.0;
+        for (int l = 0; l < 3; ++l) x[k] += Dinv[3 * k + l] * rhs[l];
+        qdd[adr + k] = x[k];
       }
-      for (int k = 0; k < n; ++k)
-        for (int r = 0; r < 3; ++r) a[r] += S[3 * k + r] * qdd[adr + k];
+      for (int k = 0; k < 3; ++k) {
+        a0i += S[3 * k] * x[k];
+        a1i += S[3 * k + 1] * x[k];
+        a2i += S[3 * k + 2] * x[k];
+      }
     }
+    a[0] = a0i, a[1] = a1i, a[2] = a2i;
+  }
   }
 }
 
