@@ -37,12 +37,24 @@ occ_status occ_mbd_commit(const occ_mbd_model *m, occ_mbd_state *s, occ_error *e
 /* index of the first bad value of y (not finite, or beyond the bounds), or -1 */
 static int bad_value(const occ_mbd_model *m, const occ_mbd_state *s, const double *y) {
   const struct occ_mbd_state_internal *in = s->internal;
-  for (int k = 0; k < in->ny; ++k)
-    if (!isfinite(y[k])) return k;
-  for (int k = 0; k < m->nv; ++k) {
-    if (fabs(y[m->nv + k]) > in->opt.max_speed) return m->nv + k;
-    if (!in->dof_rot[k] && fabs(y[k]) > in->opt.max_position) return k;
-  }
+  // a sum of y[k] * 0 is 0 when every y[k] is finite and NaN as soon as one is not (inf * 0
+  // and NaN * 0 are NaN): one multiply-add a value and no branch in the common case (session
+  // 5: the scan below was 0.5 k instructions a step); the scan then finds the first one
+  double z = 0.0;
+  for (int k = 0; k < in->ny; ++k) z += y[k] * 0.0;
+  if (z != 0.0)
+    for (int k = 0; k < in->ny; ++k)
+      if (!isfinite(y[k])) return k;
+  // the bounds the same way: any beyond, then which first
+  const double vmax = in->opt.max_speed, xmax = in->opt.max_position;
+  int beyond = 0;
+  for (int k = 0; k < m->nv; ++k)
+    beyond |= (fabs(y[m->nv + k]) > vmax) | (!in->dof_rot[k] & (fabs(y[k]) > xmax));
+  if (beyond)
+    for (int k = 0; k < m->nv; ++k) {
+      if (fabs(y[m->nv + k]) > vmax) return m->nv + k;
+      if (!in->dof_rot[k] && fabs(y[k]) > xmax) return k;
+    }
   return -1;
 }
 

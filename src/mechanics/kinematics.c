@@ -217,9 +217,24 @@ static inline bool in_segment(const double *pt, int n, int lo, double t) {
   return lo >= 0 && lo <= n - 2 && pt[lo] <= t && (lo == n - 2 || t < pt[lo + 1]);
 }
 
+static void vehicle_acc_lookup(struct occ_mbd_state_internal *in, double t, double a[2]);
+
 void occ_mbd_vehicle_acc(const occ_mbd_model *m, const occ_mbd_state *s, double t, double a[2]) {
   (void)m;
   struct occ_mbd_state_internal *in = s->internal;
+  // the same time, bit for bit, as the last look-up: its result (a pure function of t and
+  // the run's pulse, which occ_mbd_state_set_pulse replaces only with acc_valid reset)
+  if (in->acc_valid && memcmp(&t, &in->acc_t, sizeof t) == 0) {
+    a[0] = in->acc[0], a[1] = in->acc[1];
+    return;
+  }
+  in->acc_valid = true, in->acc_t = t;
+  vehicle_acc_lookup(in, t, in->acc);
+  a[0] = in->acc[0], a[1] = in->acc[1];
+}
+
+/* the pulse's linear interpolation at t */
+static void vehicle_acc_lookup(struct occ_mbd_state_internal *in, double t, double a[2]) {
   int n = in->npulse;
   a[0] = a[1] = 0.0;
   if (n == 0 || t < in->pulse_t[0] || t > in->pulse_t[n - 1]) return;

@@ -93,6 +93,11 @@ struct occ_mbd_state_internal {
   bool kin_valid; /* kin_q holds the inputs of the current kinematics */
   /* the pulse segment of the last look-up (a hint: the result does not depend on it) */
   int pulse_lo;
+  /* the vehicle's acceleration at the time of the last look-up (session 5: an evaluation
+   * and the output after it asked for the same time three to four times) */
+  bool acc_valid;       /* acc_t, acc hold a look-up of this run's pulse */
+  double acc_t;         /* [s] */
+  double acc[2];        /* [m/s^2] */
 
   /* linearly implicit Euler (docs/mechanics.md, "Implicit springs and dampers") */
   bool lin;             /* this run steps implicitly: evaluations record linearizations */

@@ -299,6 +299,7 @@ occ_status occ_mbd_state_set_pulse(occ_mbd_state *s, const occ_mbd_pulse_spec *p
   in->own_pulse = copy;
   in->npulse = (int)n;
   in->pulse_lo = 0;
+  in->acc_valid = false;
   in->pulse_t = copy;
   in->pulse_ax = copy + n;
   in->pulse_az = copy + 2 * n;
