@@ -93,6 +93,13 @@ void occ_contact_geometry(const occ_ellipse_pose *e, const occ_surface *s, occ_c
  * saves the two evaluations); e->angle itself is not read */
 void occ_contact_geometry_cs(const occ_ellipse_pose *e, double cos_angle, double sin_angle,
                              const occ_surface *s, occ_contact_geom *g);
+/* the same where only a touching pair's geometry is read (the contact element): a pair
+ * whose disk (circle, or a segment's end past which the ellipse lies) a support-function
+ * bound proves apart is not touching, with a negative upper bound of the gap as its depth,
+ * and no exact distance is computed. A touching pair's result is bit for bit that of
+ * occ_contact_geometry_cs, and so is `touching` of every pair. */
+void occ_contact_geometry_touch(const occ_ellipse_pose *e, double cos_angle, double sin_angle,
+                                const occ_surface *s, occ_contact_geom *g);
 /* the bounding test's margin: positive when it rejects the pair, and then it rejects it
  * again for every ellipse centre closer than that to e's (any angle: the bound is 1-Lipschitz
  * in the centre). A caller may skip the pair while the centre stays that close (the contact

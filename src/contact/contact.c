@@ -292,12 +292,45 @@ static void segment_end_face(const ell *e, const occ_surface *s, double s_e, occ
   if (l > 0) g->face_normal[0] = -mx / l, g->face_normal[1] = -my / l;
 }
 
-/* the exact geometry (no bounding test) */
-static void geometry_exact(const ell *e, const occ_surface *s, occ_contact_geom *g) {
+/* m: how far the support bound below must put a disk clear of the ellipse before its exact
+ * distance is skipped; far above the error of point_distance's Newton iteration (1e-15 in
+ * the root, about 1e-16 m), so the exact computation would find it apart too */
+#define DISK_APART_MARGIN 1e-9
+
+/* A disk of radius r at q that is certainly apart from the ellipse, without the closest point:
+ * with d = q - c, L = |d| and u = d / L, the ellipse lies in the half-plane (x - c).u <= h(u)
+ * (its support function), so the distance from q to the ellipse is at least L - h(u) and the
+ * depth r - sd at most r - (L - h(u)). When that bound is below -DISK_APART_MARGIN the pair
+ * does not touch; g gets the disk result's fields with the bound as the depth (a negative
+ * upper bound of it, as for the bounding test) and -u as the normal. Returns false (g
+ * untouched) when the bound does not prove it. Session 5: the exact distance (Newton on
+ * Eberly's function) was 0.52 k instructions a call, 1.2 k a step of the occupant. */
+static bool disk_apart(const ell *e, const double q[2], double r, occ_contact_geom *g) {
+  double dx = q[0] - e->cx, dy = q[1] - e->cy, L = len2(dx, dy);
+  if (!(L > 0)) return false;
+  double u[2] = {dx / L, dy / L}, off[2];
+  double ub = r - (L - support(e, u, off));
+  if (!(ub < -DISK_APART_MARGIN)) return false;
+  g->depth = ub;
+  g->touching = false;
+  g->normal[0] = -u[0], g->normal[1] = -u[1];
+  g->point[0] = q[0] - r * u[0];
+  g->point[1] = q[1] - r * u[1];
+  g->extent = INFINITY;
+  return true;
+}
+
+/* the exact geometry (no bounding test); with touch_only, a disk or a segment's end that
+ * disk_apart proves apart is not computed exactly (only a touching pair's fields are then
+ * exact: the contact element's case, which reads no others) */
+static void geometry_exact(const ell *e, const occ_surface *s, occ_contact_geom *g,
+                           bool touch_only) {
   double deepest[2], h;
   switch (s->type) {
   case OCC_SURFACE_PLANE: contact_line(e, s->p0, s->n, g, deepest, &h); return;
-  case OCC_SURFACE_CIRCLE: contact_disk(e, s->p0, s->r, g); return;
+  case OCC_SURFACE_CIRCLE:
+    if (!(touch_only && disk_apart(e, s->p0, s->r, g))) contact_disk(e, s->p0, s->r, g);
+    return;
   case OCC_SURFACE_SEGMENT: {
     double tx = s->p1[0] - s->p0[0], ty = s->p1[1] - s->p0[1], len = len2(tx, ty);
     if (!(len > 0)) {
@@ -312,16 +345,20 @@ static void geometry_exact(const ell *e, const occ_surface *s, occ_contact_geom 
       if (g->depth >= 2 * h) g->touching = false;
       return;
     }
-    contact_disk(e, t < 0 ? s->p0 : s->p1, 0.0, g);
+    const double *end = t < 0 ? s->p0 : s->p1;
     segment_end_face(e, s, t < 0 ? 0.0 : len, g);
+    /* the corner's exact distance is needed when the face measure touches (the element
+     * records the corner's depth then) or the bound does not prove the end apart */
+    if (!(touch_only && !(g->face_depth > 0) && disk_apart(e, end, 0.0, g)))
+      contact_disk(e, end, 0.0, g);
     if (g->face_depth > 0) g->touching = true;
     return;
   }
   }
 }
 
-void occ_contact_geometry_cs(const occ_ellipse_pose *e, double cos_angle, double sin_angle,
-                             const occ_surface *s, occ_contact_geom *g) {
+static void geometry_cs(const occ_ellipse_pose *e, double cos_angle, double sin_angle,
+                        const occ_surface *s, occ_contact_geom *g, bool touch_only) {
   memset(g, 0, sizeof *g);
   ell el = {e->cx, e->cy, cos_angle, sin_angle, e->a, e->b};
   double radius = 0;
@@ -330,7 +367,17 @@ void occ_contact_geometry_cs(const occ_ellipse_pose *e, double cos_angle, double
     occ_contact_geometry_rejected(slack, g);
     return;
   }
-  geometry_exact(&el, s, g);
+  geometry_exact(&el, s, g, touch_only);
+}
+
+void occ_contact_geometry_cs(const occ_ellipse_pose *e, double cos_angle, double sin_angle,
+                             const occ_surface *s, occ_contact_geom *g) {
+  geometry_cs(e, cos_angle, sin_angle, s, g, false);
+}
+
+void occ_contact_geometry_touch(const occ_ellipse_pose *e, double cos_angle, double sin_angle,
+                                const occ_surface *s, occ_contact_geom *g) {
+  geometry_cs(e, cos_angle, sin_angle, s, g, true);
 }
 
 void occ_contact_geometry_rejected(double slack, occ_contact_geom *g) {

@@ -424,7 +424,7 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
       for (size_t i = w->pair_start[j]; i < w->pair_start[j + 1]; ++i) {
         size_t k = w->pair_list[i];
         if (w->cand[k])
-          occ_contact_geometry_cs(pose, cj, sj, &w->surf[m->desc.contacts[k].surface],
+          occ_contact_geometry_touch(pose, cj, sj, &w->surf[m->desc.contacts[k].surface],
                                   &w->geom[k]);
       }
       continue;
@@ -441,7 +441,7 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
       w->cand[k] = !(slack > BROAD_MARGIN);
       if (w->cand[k]) {
         w->ncand[j]++;
-        occ_contact_geometry_cs(pose, cj, sj, sf, &w->geom[k]);
+        occ_contact_geometry_touch(pose, cj, sj, sf, &w->geom[k]);
       } else {
         occ_contact_geometry_rejected(slack, &w->geom[k]);
         if (slack < smin) smin = slack;
