@@ -471,6 +471,10 @@ void occ_mbd_vehicle_acc(const occ_mbd_model *m, const occ_mbd_state *s, double 
 
 /* positions and velocities of all bodies from q, qd (no loads, no dynamics) */
 void occ_mbd_kinematics(const occ_mbd_model *m, occ_mbd_state *s);
+/* a count that changes exactly when occ_mbd_kinematics recomputes the poses and velocities
+ * of s (xpos, xang, xcs, cvel): a force element that caches what it derived from them keys
+ * the cache on (s, this count) instead of comparing the arrays (session 5) */
+unsigned long occ_mbd_kinematics_epoch(const occ_mbd_state *s);
 
 /* full evaluation at the current time, q, qd: kinematics, force elements, characteristics,
  * forward dynamics into qdd. Returns the worst element code as a status. */

@@ -28,6 +28,7 @@ void occ_mbd_kinematics(const occ_mbd_model *m, occ_mbd_state *s) {
   memcpy(in->kin_q, s->q, nq);
   memcpy(in->kin_q + m->nv, s->qd, nq);
   in->kin_valid = true;
+  in->kin_epoch++;
   // the model's and the state's arrays in locals (session 5: the loop reloaded them per
   // body); every expression below is the one it replaced, in the same order, so the
   // results are bit for bit those of the loop before (channels cmp equal)
@@ -148,6 +149,8 @@ void occ_mbd_kinematics(const occ_mbd_model *m, occ_mbd_state *s) {
     I[5] = I[7] = 0.0;
   }
 }
+
+unsigned long occ_mbd_kinematics_epoch(const occ_mbd_state *s) { return s->internal->kin_epoch; }
 
 void occ_mbd_point_position(const occ_mbd_state *s, int body, const double p_local[2],
                             double out[2]) {

@@ -91,6 +91,7 @@ struct occ_mbd_state_internal {
    * bits (the evaluation after a commit, the settling loop) returns at once */
   double *kin_q;  /* (2 nv) q then qd */
   bool kin_valid; /* kin_q holds the inputs of the current kinematics */
+  unsigned long kin_epoch; /* incremented at each recomputation (occ_mbd_kinematics_epoch) */
   /* the pulse segment of the last look-up (a hint: the result does not depend on it) */
   int pulse_lo;
   /* the vehicle's acceleration at the time of the last look-up (session 5: an evaluation

@@ -275,21 +275,25 @@ static void material_velocity(const occ_mbd_state *s, int bi, const double pe[2]
  * poses it was computed from, compared bit for bit, so the result is the same as computing
  * it afresh every time. */
 struct occ_contact_work {
-  int nbody;                /* engine bodies in the key */
-  double *key;              /* (5 nbody) xpos (2), xang, xcs (2) of every body [m, rad, -] */
-  bool valid;               /* key, pose, surf and geom hold a computed set */
+  int nbody;                /* engine bodies */
+  /* the kinematics pose, surf and geom were computed from: the state and its kinematics
+   * epoch (occ_mbd_kinematics_epoch; session 5, before a copy of xpos, xang and xcs of
+   * every body compared bit for bit, 0.5 k instructions a step) */
+  const occ_mbd_state *kstate;
+  unsigned long kepoch;
+  bool valid;               /* kstate, kepoch, pose, surf and geom hold a computed set */
   occ_ellipse_pose *pose;   /* (desc.nellipses) drawing frame */
   double *cs;               /* (2 desc.nellipses) cos, sin of each ellipse's world angle */
   occ_surface *surf;        /* (desc.nsurfaces) drawing frame */
   occ_contact_geom *geom;   /* (desc.ncontacts) */
   /* the forces of the last commit, with what they depend on besides the poses: the
-   * velocities (cvel) and the histories the commit left. Given those, the evaluation that
+   * velocities (cvel, of the same kinematics epoch) and the histories the commit left. Given those, the evaluation that
    * follows the commit gets the very same forces (docs/mechanics.md, "Speed of the full
    * occupant"), so it only adds them as loads */
-  double *vkey;                /* (3 nbody) cvel of every body [rad/s, m/s] */
+  unsigned long fepoch;        /* the kinematics epoch of the commit (its cvel too) */
   occ_contact_history *hkey;   /* (desc.ncontacts) the histories after the commit */
   occ_contact_force *force;    /* (desc.ncontacts) */
-  bool fvalid;                 /* vkey, hkey and force hold a commit's for the current poses */
+  bool fvalid;                 /* fepoch, hkey and force hold a commit's for the current poses */
   /* The broadphase (docs/mechanics.md, "Speed of the full occupant", session 4): the pairs of
    * each ellipse, grouped (CSR: the pairs of ellipse j are pair_list[pair_start[j] ..
    * pair_start[j + 1] - 1]). A pair against a vehicle-fixed surface whose bounding test
@@ -306,7 +310,7 @@ struct occ_contact_work {
   size_t *ncand;               /* (desc.nellipses) candidates among its pairs (none: only its
                                   centre is computed; its angle, cos and sin are not read) */
   size_t *touch;               /* (desc.ncontacts) the touching pairs of the commit, ascending
-                                  (vkey, hkey and force are read for these only) */
+                                  (hkey and force are read for these only) */
   size_t ntouch;
 };
 
@@ -321,12 +325,10 @@ struct occ_contact_work {
 
 static void work_free(struct occ_contact_work *w) {
   if (!w) return;
-  free(w->key);
   free(w->pose);
   free(w->cs);
   free(w->surf);
   free(w->geom);
-  free(w->vkey);
   free(w->hkey);
   free(w->force);
   free(w->pair_start);
@@ -343,12 +345,10 @@ static struct occ_contact_work *work_create(const occ_model *m) {
   struct occ_contact_work *w = calloc(1, sizeof *w);
   if (!w) return NULL;
   w->nbody = m->mbd->nbody;
-  w->key = calloc(5 * (size_t)w->nbody + 1, sizeof *w->key);
   w->pose = calloc(m->desc.nellipses + 1, sizeof *w->pose);
   w->cs = calloc(2 * m->desc.nellipses + 2, sizeof *w->cs);
   w->surf = calloc(m->desc.nsurfaces + 1, sizeof *w->surf);
   w->geom = calloc(m->desc.ncontacts + 1, sizeof *w->geom);
-  w->vkey = calloc(3 * (size_t)w->nbody + 1, sizeof *w->vkey);
   w->hkey = calloc(m->desc.ncontacts + 1, sizeof *w->hkey);
   w->force = calloc(m->desc.ncontacts + 1, sizeof *w->force);
   size_t ne = m->desc.nellipses, nc = m->desc.ncontacts;
@@ -359,7 +359,7 @@ static struct occ_contact_work *work_create(const occ_model *m) {
   w->lim2 = calloc(ne + 1, sizeof *w->lim2);
   w->ncand = calloc(ne + 1, sizeof *w->ncand);
   w->touch = calloc(nc + 1, sizeof *w->touch);
-  if (!w->key || !w->pose || !w->cs || !w->surf || !w->geom || !w->vkey || !w->hkey ||
+  if (!w->pose || !w->cs || !w->surf || !w->geom || !w->hkey ||
       !w->force || !w->pair_start || !w->pair_list || !w->cand || !w->c0 || !w->lim2 ||
       !w->ncand || !w->touch) {
     work_free(w);
@@ -382,10 +382,7 @@ static struct occ_contact_work *work_create(const occ_model *m) {
 
 /* the poses of s in the key's layout: equal bits, equal geometry */
 static bool key_matches(const struct occ_contact_work *w, const occ_mbd_state *s) {
-  size_t n = (size_t)w->nbody;
-  return w->valid && memcmp(w->key, s->xpos, 2 * n * sizeof(double)) == 0 &&
-         memcmp(w->key + 2 * n, s->xang, n * sizeof(double)) == 0 &&
-         memcmp(w->key + 3 * n, s->xcs, 2 * n * sizeof(double)) == 0;
+  return w->valid && w->kstate == s && w->kepoch == occ_mbd_kinematics_epoch(s);
 }
 
 /* the poses of the ellipses and surfaces and the geometry of every pair for s's kinematics */
@@ -451,10 +448,8 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
     double lim = smin - BROAD_SAFETY; /* > 0: smin > BROAD_MARGIN, or INFINITY (none left out) */
     w->lim2[j] = lim * lim;
   }
-  size_t n = (size_t)w->nbody;
-  memcpy(w->key, s->xpos, 2 * n * sizeof(double));
-  memcpy(w->key + 2 * n, s->xang, n * sizeof(double));
-  memcpy(w->key + 3 * n, s->xcs, 2 * n * sizeof(double));
+  w->kstate = s;
+  w->kepoch = occ_mbd_kinematics_epoch(s);
   w->valid = true;
 }
 
@@ -500,8 +495,7 @@ static void pair_force(const occ_model *m, const occ_mbd_state *s, size_t k,
  * separated pair's force is zero whatever its history, so only the touching pairs' count */
 static bool forces_match(const occ_contact_element *e, const occ_mbd_state *s) {
   const struct occ_contact_work *w = e->work;
-  if (!w->fvalid || memcmp(w->vkey, s->cvel, 3 * (size_t)w->nbody * sizeof(double)) != 0)
-    return false;
+  if (!w->fvalid || w->kstate != s || w->fepoch != occ_mbd_kinematics_epoch(s)) return false;
   for (size_t i = 0; i < w->ntouch; ++i) {
     size_t k = w->touch[i];
     if (memcmp(&w->hkey[k].depth_max, &e->history[k].depth_max, sizeof(double)) != 0 ||
@@ -563,7 +557,7 @@ static int contact_commit(occ_mbd_force *base, const occ_mbd_model *mm, const oc
     e->work->force[k] = f;
     e->work->hkey[k] = e->history[k];
   }
-  memcpy(e->work->vkey, s->cvel, 3 * (size_t)e->work->nbody * sizeof(double));
+  e->work->fepoch = occ_mbd_kinematics_epoch(s); /* update_geometry set kstate = s */
   e->work->fvalid = true;
   return 0;
 }
