@@ -25,7 +25,8 @@ occ_status occ_mbd_commit(const occ_mbd_model *m, occ_mbd_state *s, occ_error *e
   for (int e = 0; e < in->nforce; ++e) {
     occ_mbd_force *f = in->force[e];
     if (!f->commit) continue;
-    occ_error local = {{0}};
+    occ_error local; /* only its message is read, when the element failed (as in occ_mbd_rhs) */
+    local.message[0] = '\0';
     int rc = f->commit(f, m, s, in->aux + in->force_auxadr[e], &local);
     if (rc < 0)
       return occ_fail(err, OCC_ERR_INTERNAL, "force element '%s' at t = %.6g s: %s",

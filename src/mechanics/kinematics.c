@@ -154,19 +154,12 @@ unsigned long occ_mbd_kinematics_epoch(const occ_mbd_state *s) { return s->inter
 
 void occ_mbd_point_position(const occ_mbd_state *s, int body, const double p_local[2],
                             double out[2]) {
-  rot(s->xcs[2 * body], s->xcs[2 * body + 1], p_local, out);
-  out[0] += s->xpos[2 * body];
-  out[1] += s->xpos[2 * body + 1];
+  mbd_point_position(s, body, p_local, out);
 }
 
 void occ_mbd_point_velocity(const occ_mbd_state *s, int body, const double p_local[2],
                             double out[2]) {
-  double p[2];
-  occ_mbd_point_position(s, body, p_local, p);
-  // v_P = v_O + w x p, with w x r = (w r_z, -w r_x)
-  const double *v = s->cvel + 3 * body;
-  out[0] = v[1] + v[0] * p[1];
-  out[1] = v[2] - v[0] * p[0];
+  mbd_point_velocity(s, body, p_local, out);
 }
 
 void occ_mbd_point_acceleration(const occ_mbd_model *m, const occ_mbd_state *s, int body,

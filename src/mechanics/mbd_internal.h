@@ -178,6 +178,26 @@ static inline double occ_sp_dot(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+/* occ_mbd_point_position and occ_mbd_point_velocity in line, for the sensors (the public
+ * functions are these; the same operations, so the same bits) */
+static inline void mbd_point_position(const occ_mbd_state *s, int body, const double p[2],
+                                      double out[2]) {
+  double c = s->xcs[2 * body], sn = s->xcs[2 * body + 1];
+  out[0] = c * p[0] + sn * p[1];
+  out[1] = -sn * p[0] + c * p[1];
+  out[0] += s->xpos[2 * body];
+  out[1] += s->xpos[2 * body + 1];
+}
+static inline void mbd_point_velocity(const occ_mbd_state *s, int body, const double p_local[2],
+                                      double out[2]) {
+  double p[2];
+  mbd_point_position(s, body, p_local, p);
+  // v_P = v_O + w x p, with w x r = (w r_z, -w r_x)
+  const double *v = s->cvel + 3 * body;
+  out[0] = v[1] + v[0] * p[1];
+  out[1] = v[2] - v[0] * p[0];
+}
+
 /* sin and cos of x together, for the body angles of the kinematics (the dearest libm call of
  * an evaluation). Range reduction by pi/2 in two parts (Cody & Waite, "Software Manual for
  * the Elementary Functions", 1980: x - k pi/2 with pi/2 split into a 33-bit head, exact

@@ -54,11 +54,11 @@ occ_status occ_mbd_sensors(const occ_mbd_model *m, occ_mbd_state *s, occ_error *
     double p[2], v[2], a[2];
     switch (m->sensor_type[i]) {
     case OCC_MBD_SENSOR_POSITION:
-      occ_mbd_point_position(s, b, pl, p);
+      mbd_point_position(s, b, pl, p);
       out[0] = p[0], out[1] = p[1], out[2] = s->xang[b];
       break;
     case OCC_MBD_SENSOR_VELOCITY:
-      occ_mbd_point_velocity(s, b, pl, v);
+      mbd_point_velocity(s, b, pl, v);
       out[0] = v[0], out[1] = v[1], out[2] = s->cvel[3 * b];
       break;
     case OCC_MBD_SENSOR_ACCELEROMETER: {
@@ -66,8 +66,8 @@ occ_status occ_mbd_sensors(const occ_mbd_model *m, occ_mbd_state *s, occ_error *
       // a real accelerometer reads that minus gravity (specific force)
       // occ_mbd_point_acceleration written out with this output's vehicle acceleration av
       // (the same operations: one look-up of the pulse per output, not one per sensor)
-      occ_mbd_point_position(s, b, pl, p);
-      occ_mbd_point_velocity(s, b, pl, v);
+      mbd_point_position(s, b, pl, p);
+      mbd_point_velocity(s, b, pl, v);
       const double *ab = s->cacc + 3 * b, *vb = s->cvel + 3 * b;
       double ax = ab[1] + m->gravity[0] - av[0], az = ab[2] + m->gravity[1] - av[1];
       a[0] = ax + ab[0] * p[1] + vb[0] * v[1];
@@ -82,7 +82,7 @@ occ_status occ_mbd_sensors(const occ_mbd_model *m, occ_mbd_state *s, occ_error *
       // the wrench of the parent on the subtree of b, at the vehicle origin (My, Fx, Fz),
       // moved to the point: M_P = M_O - (p_z F_x - p_x F_z)
       const double *f = s->cfrc_joint + 3 * b;
-      occ_mbd_point_position(s, b, pl, p);
+      mbd_point_position(s, b, pl, p);
       double F[2] = {f[1], f[2]};
       to_sensor_axes(m, s, i, b, F, out);
       out[2] = f[0] - (p[1] * f[1] - p[0] * f[2]);
@@ -90,10 +90,10 @@ occ_status occ_mbd_sensors(const occ_mbd_model *m, occ_mbd_state *s, occ_error *
     }
     case OCC_MBD_SENSOR_DISPLACEMENT: {
       double p2[2], d[2];
-      occ_mbd_point_position(s, b, pl, p);
+      mbd_point_position(s, b, pl, p);
       int b2 = m->sensor_body2[i];
       if (b2 >= 0) {
-        occ_mbd_point_position(s, b2, m->sensor_point2 + 2 * i, p2);
+        mbd_point_position(s, b2, m->sensor_point2 + 2 * i, p2);
       } else {
         p2[0] = m->sensor_point2[2 * i], p2[1] = m->sensor_point2[2 * i + 1];
       }
