@@ -282,7 +282,15 @@ struct occ_contact_work {
   const occ_mbd_state *kstate;
   unsigned long kepoch;
   bool valid;               /* kstate, kepoch, pose, surf and geom hold a computed set */
-  occ_ellipse_pose *pose;   /* (desc.nellipses) drawing frame */
+  occ_ellipse_pose *pose;   /* (desc.nellipses) drawing frame (the centre of an ellipse without
+                               candidates is not stored: not read) */
+  /* what update_geometry reads of each ellipse's description, packed (session 5: read from
+   * the descriptions, with their names, the loads were half of its cost) */
+  int *ebody;               /* (desc.nellipses) engine body */
+  double *elocal;           /* (4 desc.nellipses) centre in the engine body frame (x, z = -y)
+                               [m], angle in the body [rad], unused */
+  size_t *pair_surf;        /* (desc.ncontacts) surface of each pair */
+  size_t *bsurf, nbsurf;    /* the body-fixed surfaces (moved at every pose) */
   double *cs;               /* (2 desc.nellipses) cos, sin of each ellipse's world angle */
   occ_surface *surf;        /* (desc.nsurfaces) drawing frame */
   occ_contact_geom *geom;   /* (desc.ncontacts) */
@@ -326,6 +334,10 @@ struct occ_contact_work {
 static void work_free(struct occ_contact_work *w) {
   if (!w) return;
   free(w->pose);
+  free(w->ebody);
+  free(w->elocal);
+  free(w->pair_surf);
+  free(w->bsurf);
   free(w->cs);
   free(w->surf);
   free(w->geom);
@@ -346,6 +358,10 @@ static struct occ_contact_work *work_create(const occ_model *m) {
   if (!w) return NULL;
   w->nbody = m->mbd->nbody;
   w->pose = calloc(m->desc.nellipses + 1, sizeof *w->pose);
+  w->ebody = calloc(m->desc.nellipses + 1, sizeof *w->ebody);
+  w->elocal = calloc(4 * m->desc.nellipses + 4, sizeof *w->elocal);
+  w->pair_surf = calloc(m->desc.ncontacts + 1, sizeof *w->pair_surf);
+  w->bsurf = calloc(m->desc.nsurfaces + 1, sizeof *w->bsurf);
   w->cs = calloc(2 * m->desc.nellipses + 2, sizeof *w->cs);
   w->surf = calloc(m->desc.nsurfaces + 1, sizeof *w->surf);
   w->geom = calloc(m->desc.ncontacts + 1, sizeof *w->geom);
@@ -359,7 +375,7 @@ static struct occ_contact_work *work_create(const occ_model *m) {
   w->lim2 = calloc(ne + 1, sizeof *w->lim2);
   w->ncand = calloc(ne + 1, sizeof *w->ncand);
   w->touch = calloc(nc + 1, sizeof *w->touch);
-  if (!w->pose || !w->cs || !w->surf || !w->geom || !w->hkey ||
+  if (!w->pose || !w->ebody || !w->elocal || !w->pair_surf || !w->bsurf || !w->cs || !w->surf || !w->geom || !w->hkey ||
       !w->force || !w->pair_start || !w->pair_list || !w->cand || !w->c0 || !w->lim2 ||
       !w->ncand || !w->touch) {
     work_free(w);
@@ -374,6 +390,16 @@ static struct occ_contact_work *work_create(const occ_model *m) {
     w->lim2[j] = -1.0; /* test every pair at the first pose */
   }
   w->pair_start[ne] = at;
+  for (size_t j = 0; j < ne; ++j) {
+    const occ_ellipse_desc *ed = &m->desc.ellipses[j];
+    w->ebody[j] = m->body_index[ed->body];
+    w->elocal[4 * j] = ed->center[0];
+    w->elocal[4 * j + 1] = -ed->center[1];
+    w->elocal[4 * j + 2] = ed->angle;
+  }
+  for (size_t k = 0; k < nc; ++k) w->pair_surf[k] = (size_t)m->desc.contacts[k].surface;
+  for (size_t k = 0; k < m->desc.nsurfaces; ++k)
+    if (m->desc.surfaces[k].body >= 0) w->bsurf[w->nbsurf++] = k;
   /* the vehicle's surfaces do not move: the drawing-frame copy once */
   for (size_t k = 0; k < m->desc.nsurfaces; ++k)
     if (m->desc.surfaces[k].body < 0) w->surf[k] = m->desc.surfaces[k].geom;
@@ -392,24 +418,26 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
   w->fvalid = false;
   const occ_model *m = e->model;
   /* the body-fixed surfaces (the vehicle's were copied once, work_create) */
-  for (size_t k = 0; k < m->desc.nsurfaces; ++k)
-    if (m->desc.surfaces[k].body >= 0) occ_model_surface_world(m, s, k, &w->surf[k]);
+  for (size_t i = 0; i < w->nbsurf; ++i)
+    occ_model_surface_world(m, s, w->bsurf[i], &w->surf[w->bsurf[i]]);
+  const double *xcs = s->xcs, *xpos = s->xpos;
   for (size_t j = 0; j < m->desc.nellipses; ++j) {
     /* occ_model_ellipse_pose written out (the same operations, in line): the centre through
      * the body's pose in the engine frame (z = -y), back to the drawing frame */
-    const occ_ellipse_desc *ed = &m->desc.ellipses[j];
-    int be = m->body_index[ed->body];
-    double cb = s->xcs[2 * be], sb = s->xcs[2 * be + 1];
-    double lx = ed->center[0], lz = -ed->center[1];
+    int be = w->ebody[j];
+    double cb = xcs[2 * be], sb = xcs[2 * be + 1];
+    double lx = w->elocal[4 * j], lz = w->elocal[4 * j + 1];
     double px = cb * lx + sb * lz, pz = -sb * lx + cb * lz;
-    px += s->xpos[2 * be];
-    pz += s->xpos[2 * be + 1];
-    occ_ellipse_pose *pose = &w->pose[j];
-    pose->cx = px, pose->cy = -pz;
-    double dx = pose->cx - w->c0[2 * j], dy = pose->cy - w->c0[2 * j + 1];
+    px += xpos[2 * be];
+    pz += xpos[2 * be + 1];
+    double cx = px, cy = -pz;
+    double dx = cx - w->c0[2 * j], dy = cy - w->c0[2 * j + 1];
     bool within = dx * dx + dy * dy < w->lim2[j]; /* NaN: tested below */
     if (within && w->ncand[j] == 0) continue;      /* every pair keeps its rejection */
-    pose->angle = s->xang[be] + ed->angle;
+    const occ_ellipse_desc *ed = &m->desc.ellipses[j];
+    occ_ellipse_pose *pose = &w->pose[j];
+    pose->cx = cx, pose->cy = cy;
+    pose->angle = s->xang[be] + w->elocal[4 * j + 2];
     pose->a = ed->a, pose->b = ed->b;
     /* cos and sin of the ellipse angle from the body's rotation (xcs) and the ellipse's own
      * angle in the body (cached): angle sum formulas, no sin or cos per evaluation */
@@ -421,8 +449,7 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
       for (size_t i = w->pair_start[j]; i < w->pair_start[j + 1]; ++i) {
         size_t k = w->pair_list[i];
         if (w->cand[k])
-          occ_contact_geometry_touch(pose, cj, sj, &w->surf[m->desc.contacts[k].surface],
-                                  &w->geom[k]);
+          occ_contact_geometry_touch(pose, cj, sj, &w->surf[w->pair_surf[k]], &w->geom[k]);
       }
       continue;
     }
