@@ -420,24 +420,30 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
   /* the body-fixed surfaces (the vehicle's were copied once, work_create) */
   for (size_t i = 0; i < w->nbsurf; ++i)
     occ_model_surface_world(m, s, w->bsurf[i], &w->surf[w->bsurf[i]]);
-  const double *xcs = s->xcs, *xpos = s->xpos;
-  for (size_t j = 0; j < m->desc.nellipses; ++j) {
+  /* in locals: the geometry calls below may write through any pointer, for all the compiler
+   * knows, so it would read these again at every ellipse */
+  const double *xcs = s->xcs, *xpos = s->xpos, *elocal = w->elocal, *c0 = w->c0;
+  const double *lim2 = w->lim2;
+  const int *ebody = w->ebody;
+  const size_t *ncand = w->ncand;
+  const size_t ne = m->desc.nellipses;
+  for (size_t j = 0; j < ne; ++j) {
     /* occ_model_ellipse_pose written out (the same operations, in line): the centre through
      * the body's pose in the engine frame (z = -y), back to the drawing frame */
-    int be = w->ebody[j];
+    int be = ebody[j];
     double cb = xcs[2 * be], sb = xcs[2 * be + 1];
-    double lx = w->elocal[4 * j], lz = w->elocal[4 * j + 1];
+    double lx = elocal[4 * j], lz = elocal[4 * j + 1];
     double px = cb * lx + sb * lz, pz = -sb * lx + cb * lz;
     px += xpos[2 * be];
     pz += xpos[2 * be + 1];
     double cx = px, cy = -pz;
-    double dx = cx - w->c0[2 * j], dy = cy - w->c0[2 * j + 1];
-    bool within = dx * dx + dy * dy < w->lim2[j]; /* NaN: tested below */
-    if (within && w->ncand[j] == 0) continue;      /* every pair keeps its rejection */
+    double dx = cx - c0[2 * j], dy = cy - c0[2 * j + 1];
+    bool within = dx * dx + dy * dy < lim2[j]; /* NaN: tested below */
+    if (within && ncand[j] == 0) continue;      /* every pair keeps its rejection */
     const occ_ellipse_desc *ed = &m->desc.ellipses[j];
     occ_ellipse_pose *pose = &w->pose[j];
     pose->cx = cx, pose->cy = cy;
-    pose->angle = s->xang[be] + w->elocal[4 * j + 2];
+    pose->angle = s->xang[be] + elocal[4 * j + 2];
     pose->a = ed->a, pose->b = ed->b;
     /* cos and sin of the ellipse angle from the body's rotation (xcs) and the ellipse's own
      * angle in the body (cached): angle sum formulas, no sin or cos per evaluation */
