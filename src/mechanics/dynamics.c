@@ -363,19 +363,35 @@ void occ_mbd_implicit_rates(const occ_mbd_model *m, occ_mbd_state *s, double h,
 static void subtree_forces(const occ_mbd_model *m, occ_mbd_state *s, const unsigned char *react,
                            double *fb) {
   struct occ_mbd_state_internal *in = s->internal;
-  for (int i = 0; i < m->nbody; ++i) {
+  // the arrays in locals and each product written out (session 5): the same operations as
+  // occ_sp_mul and occ_sp_crf, in the same order
+  const int nb = m->nbody;
+  const int *restrict parent = m->body_parent;
+  const double *restrict Iwa = in->Iw, *restrict cacc = s->cacc, *restrict cvel = s->cvel;
+  const double *restrict fext = s->cfrc_ext;
+  double *restrict f = fb;
+  for (int i = 0; i < nb; ++i) {
     if (react && !react[i]) continue;
-    const double *v = s->cvel + 3 * i;
-    double Ia[3], h[3], vxh[3];
-    occ_sp_mul(in->Iw + 9 * i, s->cacc + 3 * i, Ia);
-    occ_sp_mul(in->Iw + 9 * i, v, h);
-    occ_sp_crf(v, h, vxh);
-    for (int k = 0; k < 3; ++k) fb[3 * i + k] = Ia[k] + vxh[k] - s->cfrc_ext[3 * i + k];
+    const double *I = Iwa + 9 * i, *a = cacc + 3 * i, *v = cvel + 3 * i;
+    const double I0 = I[0], I1 = I[1], I2 = I[2], I3 = I[3], I4 = I[4], I5 = I[5];
+    const double I6 = I[6], I7 = I[7], I8 = I[8];
+    const double a0 = a[0], a1 = a[1], a2 = a[2], v0 = v[0], v1 = v[1], v2 = v[2];
+    double Ia0 = I0 * a0 + I1 * a1 + I2 * a2;
+    double Ia1 = I3 * a0 + I4 * a1 + I5 * a2;
+    double Ia2 = I6 * a0 + I7 * a1 + I8 * a2;
+    double h0 = I0 * v0 + I1 * v1 + I2 * v2;
+    double h1 = I3 * v0 + I4 * v1 + I5 * v2;
+    double h2 = I6 * v0 + I7 * v1 + I8 * v2;
+    (void)h0; /* v x* h does not read h[0] in the plane */
+    double x0 = v2 * h1 - v1 * h2, x1 = v0 * h2, x2 = -v0 * h1;
+    f[3 * i] = Ia0 + x0 - fext[3 * i];
+    f[3 * i + 1] = Ia1 + x1 - fext[3 * i + 1];
+    f[3 * i + 2] = Ia2 + x2 - fext[3 * i + 2];
   }
-  for (int i = m->nbody - 1; i >= 0; --i) {
-    int p = m->body_parent[i];
+  for (int i = nb - 1; i >= 0; --i) {
+    int p = parent[i];
     if (p >= 0 && (!react || react[p]))
-      for (int k = 0; k < 3; ++k) fb[3 * p + k] += fb[3 * i + k];
+      for (int k = 0; k < 3; ++k) f[3 * p + k] += f[3 * i + k];
   }
 }
 
