@@ -17,7 +17,7 @@ static double table_eval(const double *x, const double *y, int n, double v) {
     lo = n - 2;
   } else {
     while (hi - lo > 1) {
-      int mid = (lo + hi) / 2;
+      int mid = (int)((unsigned)(lo + hi) >> 1); /* (lo + hi) / 2 for 0 <= lo < hi */
       if (x[mid] <= v)
         lo = mid;
       else
@@ -36,7 +36,9 @@ static double loading(const occ_mbd_model *m, int c, double x) {
   return table_eval(m->char_x + m->char_adr[c], m->char_y + m->char_adr[c], n, x);
 }
 
-double occ_mbd_char_elastic(const occ_mbd_model *m, int c, double x, const occ_mbd_hyst *h) {
+/* occ_mbd_char_elastic, in line for occ_mbd_char_load_lin (session 5: one call less per dof
+ * and evaluation) */
+static inline double elastic(const occ_mbd_model *m, int c, double x, const occ_mbd_hyst *h) {
   double fl = loading(m, c, x);
   double k = m->char_unload[c];
   if (!(k > 0.0) || !h) return fl;
@@ -51,6 +53,10 @@ double occ_mbd_char_elastic(const occ_mbd_model *m, int c, double x, const occ_m
     return fmax(fl, fmin(fu, 0.0));
   }
   return fl;
+}
+
+double occ_mbd_char_elastic(const occ_mbd_model *m, int c, double x, const occ_mbd_hyst *h) {
+  return elastic(m, c, x, h);
 }
 
 double occ_mbd_char_load(const occ_mbd_model *m, int c, double x, double xd,
@@ -68,7 +74,7 @@ double occ_mbd_char_load_lin(const occ_mbd_model *m, int c, double x, double xd,
   // with k and d: d/dx of the stop's spring and d/dxd of the damping, the stop's damper and
   // the tanh friction (sech^2 = 1 - tanh^2); the elastic table stays explicit
   // (docs/mechanics.md, "Implicit springs and dampers")
-  double f = occ_mbd_char_elastic(m, c, x, h) + m->char_damping[c] * xd;
+  double f = elastic(m, c, x, h) + m->char_damping[c] * xd;
   double kk = 0.0, dd = m->char_damping[c];
   // stops beyond the free range: linear spring and damper while in the stop
   if (x > m->char_upper[c]) {
