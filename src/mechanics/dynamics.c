@@ -140,6 +140,7 @@ static void aba(const occ_mbd_model *m, occ_mbd_state *s, const double *tau, dou
     h[0] = I[0] * v[0] + I[1] * v[1] + I[2] * v[2];
     h[1] = I[3] * v[0] + I[4] * v[1];
     h[2] = I[6] * v[0] + I[8] * v[2];
+    in->hlin[2 * i] = h[1], in->hlin[2 * i + 1] = h[2];
     occ_sp_crf(v, h, vxh);
     for (int k = 0; k < 3; ++k) in->pA[3 * i + k] = vxh[k] - s->cfrc_ext[3 * i + k];
   }
@@ -478,10 +479,17 @@ int occ_mbd_rhs(const occ_mbd_model *m, occ_mbd_state *s, double t, const double
   double av[2];
   occ_mbd_vehicle_acc(m, s, t, av);
   double gx = m->gravity[0] - av[0], gz = m->gravity[1] - av[1], pfield = 0.0;
-  for (int i = 0; i < m->nbody; ++i) {
-    // the linear momentum m v_cm is the lower part of I v
-    const double *I = in->Iw + 9 * i, *v = s->cvel + 3 * i;
-    pfield += gx * (I[3] * v[0] + I[4] * v[1]) + gz * (I[6] * v[0] + I[8] * v[2]);
+  if (!in->defer_aba) {
+    // the linear momentum m v_cm, the lower part of I v, as the ABA just computed it (the
+    // same expressions of the same kinematics)
+    const double *hl = in->hlin;
+    for (int i = 0; i < m->nbody; ++i) pfield += gx * hl[2 * i] + gz * hl[2 * i + 1];
+  } else {
+    for (int i = 0; i < m->nbody; ++i) {
+      // the linear momentum m v_cm is the lower part of I v
+      const double *I = in->Iw + 9 * i, *v = s->cvel + 3 * i;
+      pfield += gx * (I[3] * v[0] + I[4] * v[1]) + gz * (I[6] * v[0] + I[8] * v[2]);
+    }
   }
   // derivatives
   memcpy(ydot, s->qd, (size_t)nv * sizeof *ydot);

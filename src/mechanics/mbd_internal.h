@@ -83,6 +83,8 @@ struct occ_mbd_state_internal {
   double *Dinv;   /* (nbody x 9) (S^T IA S)^-1, ndof x ndof row major */
   double *uu;     /* (nbody x 3) tau - S^T pA */
   double *fb;     /* (nbody x 3) body force for RNEA and reactions */
+  double *hlin;   /* (nbody x 2) [kg m/s] the linear momentum (rows 1, 2 of Iw v) of the last
+                     ABA's pass 1, which the field's power in occ_mbd_rhs reads (session 5) */
   double *tau;    /* (nv) scratch */
   int *dof_rot;   /* (nv) 1 for a rotation, 0 for a translation */
 

@@ -63,6 +63,7 @@ void occ_mbd_state_free(occ_mbd_state *s) {
     free(in->Dinv);
     free(in->uu);
     free(in->fb);
+    free(in->hlin);
     free(in->tau);
     free(in->dof_rot);
     free(in->kin_q);
@@ -202,6 +203,7 @@ occ_mbd_state *occ_mbd_state_create(const occ_mbd_model *m, const occ_mbd_option
   in->Dinv = zalloc(9 * nb, sizeof(double), &bad);
   in->uu = zalloc(3 * nb, sizeof(double), &bad);
   in->fb = zalloc(3 * nb, sizeof(double), &bad);
+  in->hlin = zalloc(2 * nb, sizeof(double), &bad);
   in->tau = zalloc(nv, sizeof(double), &bad);
   in->dof_rot = zalloc(nv, sizeof(int), &bad);
   in->kin_q = zalloc(2 * nv, sizeof(double), &bad);
