@@ -21,6 +21,11 @@ typedef struct occ_model {
   int *body_index;          /* (desc.nbodies) engine body of each description body */
   int *sensor_index;        /* (desc.nsensors) engine sensor of each description sensor */
   int *sensor_output;       /* (desc.nsensors) which of its outputs (0, 1, 2), -1 resultant */
+  /* what occ_model_channels reads of each description sensor, packed at the build (session
+   * 5; NULL in a model not made by occ_model_build: then read from the descriptions) */
+  int *chan_adr;            /* (desc.nsensors) its output's first value in sensordata */
+  double *chan_scale;       /* (desc.nsensors) its scale */
+  unsigned char *chan_rel;  /* (desc.nsensors) 1: a position or coordinate (origin subtracted) */
 } occ_model;
 
 /* builds the engine model of d (checked first) with the vehicle pulse (may be NULL) */

@@ -43,6 +43,9 @@ void occ_model_free(occ_model *m) {
   free(m->body_index);
   free(m->sensor_index);
   free(m->sensor_output);
+  free(m->chan_adr);
+  free(m->chan_scale);
+  free(m->chan_rel);
   memset(m, 0, sizeof *m);
 }
 
@@ -221,6 +224,20 @@ occ_status occ_model_build(const occ_model_desc *d, const occ_mbd_pulse_spec *pu
     if (!out->mbd) st = OCC_ERR_INVALID;
   }
   occ_mbd_builder_free(b);
+  if (st == OCC_OK) {
+    size_t ns = out->desc.nsensors;
+    out->chan_adr = calloc(ns + 1, sizeof *out->chan_adr);
+    out->chan_scale = calloc(ns + 1, sizeof *out->chan_scale);
+    out->chan_rel = calloc(ns + 1, sizeof *out->chan_rel);
+    if (!out->chan_adr || !out->chan_scale || !out->chan_rel)
+      st = occ_fail(err, OCC_ERR_NOMEM, "out of memory building '%s'", d->name);
+    for (size_t i = 0; st == OCC_OK && i < ns; ++i) {
+      occ_sensor_type t = out->desc.sensors[i].type;
+      out->chan_adr[i] = out->mbd->sensor_adr[out->sensor_index[i]];
+      out->chan_scale[i] = out->desc.sensors[i].scale;
+      out->chan_rel[i] = t == OCC_SENSOR_POSITION || t == OCC_SENSOR_COORDINATE;
+    }
+  }
   if (st != OCC_OK) occ_model_free(out);
   return st;
 }
@@ -632,10 +649,26 @@ void occ_contact_element_free(occ_contact_element *e) {
 
 void occ_model_channels(const occ_model *m, const occ_mbd_state *s, const double *origin,
                         double *values) {
-  for (size_t i = 0; i < m->desc.nsensors; ++i) {
+  const size_t ns = m->desc.nsensors;
+  const int *outk = m->sensor_output;
+  if (m->chan_adr) {
+    /* the loop below with the packed per-sensor data (the same operations) */
+    const int *adr = m->chan_adr;
+    const double *scale = m->chan_scale, *sd = s->sensordata;
+    const unsigned char *rel = m->chan_rel;
+    for (size_t i = 0; i < ns; ++i) {
+      const double *o = sd + adr[i];
+      int k = outk[i];
+      double v = k < 0 ? hypot(o[0], o[1]) : o[k];
+      values[i] = scale[i] * v;
+      if (origin && rel[i]) values[i] -= origin[i];
+    }
+    return;
+  }
+  for (size_t i = 0; i < ns; ++i) {
     int adr = m->mbd->sensor_adr[m->sensor_index[i]];
     const double *o = s->sensordata + adr;
-    int k = m->sensor_output[i];
+    int k = outk[i];
     double v = k < 0 ? hypot(o[0], o[1]) : o[k];
     values[i] = m->desc.sensors[i].scale * v;
     occ_sensor_type t = m->desc.sensors[i].type;
