@@ -132,17 +132,21 @@ static void aba(const occ_mbd_model *m, occ_mbd_state *s, const double *tau, dou
   occ_mbd_vehicle_acc(m, s, in->eval_time, av);
   double a0[3] = {0.0, av[0] - m->gravity[0], av[1] - m->gravity[1]};
   // pass 1: articulated inertias start as the rigid ones, bias p = v x* I v - f_ext
-  for (int i = 0; i < nb; ++i) {
-    const double *v = s->cvel + 3 * i, *I = in->Iw + 9 * i;
-    double h[3], vxh[3];
-    memcpy(in->IA + 9 * i, I, 9 * sizeof(double));
-    // I v with the rigid inertia's zeros (I[5] = I[7] = 0, I[4] = I[8] = m; kinematics.c)
-    h[0] = I[0] * v[0] + I[1] * v[1] + I[2] * v[2];
-    h[1] = I[3] * v[0] + I[4] * v[1];
-    h[2] = I[6] * v[0] + I[8] * v[2];
-    in->hlin[2 * i] = h[1], in->hlin[2 * i + 1] = h[2];
-    occ_sp_crf(v, h, vxh);
-    for (int k = 0; k < 3; ++k) in->pA[3 * i + k] = vxh[k] - s->cfrc_ext[3 * i + k];
+  {
+    const double *restrict cvel = s->cvel, *restrict Iwa = in->Iw, *restrict fext = s->cfrc_ext;
+    double *restrict IAa = in->IA, *restrict pAa = in->pA, *restrict hlin = in->hlin;
+    for (int i = 0; i < nb; ++i) {
+      const double *v = cvel + 3 * i, *I = Iwa + 9 * i;
+      memcpy(IAa + 9 * i, I, 9 * sizeof(double));
+      // I v with the rigid inertia's zeros (I[5] = I[7] = 0, I[4] = I[8] = m; kinematics.c)
+      const double v0 = v[0], v1 = v[1], v2 = v[2];
+      double h1 = I[3] * v0 + I[4] * v1, h2 = I[6] * v0 + I[8] * v2;
+      hlin[2 * i] = h1, hlin[2 * i + 1] = h2;
+      // v x* h (occ_sp_crf; h[0] is not read in the plane)
+      pAa[3 * i] = (v2 * h1 - v1 * h2) - fext[3 * i];
+      pAa[3 * i + 1] = v0 * h2 - fext[3 * i + 1];
+      pAa[3 * i + 2] = -v0 * h1 - fext[3 * i + 2];
+    }
   }
   // the rank-one added inertias mu f f^T, mu = h c + h^2 k, with the load -h k u f (pA is
   // minus the external force) and the bias -mu f (f . abias) that leaves only the part of
