@@ -1,5 +1,5 @@
-/* The contact geometry with its bounding test and precomputed rotation against the previous
- * implementation (kept verbatim below as the reference: no bounding test, sin and cos of the
+/* The contact geometry with its bounding test and precomputed rotation (and the contact
+ * element's variant, occ_contact_geometry_touch) against the previous implementation (kept verbatim below as the reference: no bounding test, sin and cos of the
  * angle in every function, the ellipse normal recomputed from the world closest point), on
  * many random configurations of every surface type near and far; and the rule that a contact
  * begins at the surface. */
@@ -205,16 +205,29 @@ static double uniform(uint64_t *s, double lo, double hi) {
   return lo + (hi - lo) * (double)((*s * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
 }
 
+/* pairs occ_contact_geometry_touch proved apart by its disk bound (session 5) */
+static long napart;
+
 static void compare(const occ_ellipse_pose *e, const occ_surface *s, long *ntouch) {
-  occ_contact_geom r, g, gc;
+  occ_contact_geom r, g, gc, gt;
   ref_geometry(e, s, &r);
   occ_contact_geometry(e, s, &g);
   occ_contact_geometry_cs(e, cos(e->angle), sin(e->angle), s, &gc);
+  occ_contact_geometry_touch(e, cos(e->angle), sin(e->angle), s, &gt);
   assert_true(g.touching == r.touching);
   assert_true(gc.touching == r.touching);
+  /* the element's variant: the same touching, a touching pair bit for bit */
+  assert_true(gt.touching == r.touching);
+  if (gt.touching) assert_memory_equal(&gt, &gc, sizeof gt);
   if (!r.touching) {
     /* rejected by the bounding test: a negative depth; otherwise the exact one */
     if (g.depth != r.depth) assert_true(g.depth < 0);
+    /* where the disk bound decided: a negative upper bound of the exact (reference) gap */
+    if (gt.depth != gc.depth) {
+      ++napart;
+      assert_true(gt.depth < 0);
+      assert_true(gt.depth >= r.depth - 1e-12);
+    }
     return;
   }
   ++*ntouch;
@@ -264,7 +277,8 @@ static void random_configurations(void **state) {
     compare(&e, &s, &ntouch);
     ++n;
   }
-  /* both outcomes well represented */
+  /* both outcomes well represented, and the disk bound exercised */
+  assert_true(napart > n / 50);
   assert_true(ntouch > n / 10);
   assert_true(ntouch < n - n / 10);
 }

@@ -262,10 +262,38 @@ static void options_change_mid_run(void **state) {
   occ_mbd_model_free(m);
 }
 
+/* occ_mbd_kinematics_epoch changes exactly when the kinematics is recomputed: not for a
+ * call with the same q and qd bits, always when q or qd changed (the contact element keys
+ * its cached geometry and forces on it) */
+static void kinematics_epoch(void **state) {
+  (void)state;
+  occ_mbd_model *m = test_chain(3, 0.4, 1.0, NULL);
+  assert_non_null(m);
+  occ_mbd_state *s = occ_mbd_state_create(m, NULL, NULL);
+  assert_non_null(s);
+  unsigned long e0 = occ_mbd_kinematics_epoch(s);
+  occ_mbd_kinematics(m, s);
+  assert_true(occ_mbd_kinematics_epoch(s) == e0);
+  double x0 = s->xpos[4];
+  s->q[1] += 0.2;
+  occ_mbd_kinematics(m, s);
+  unsigned long e1 = occ_mbd_kinematics_epoch(s);
+  assert_true(e1 != e0);
+  assert_true(s->xpos[4] != x0);
+  occ_mbd_kinematics(m, s);
+  assert_true(occ_mbd_kinematics_epoch(s) == e1);
+  s->qd[2] = 1.5;
+  occ_mbd_kinematics(m, s);
+  assert_true(occ_mbd_kinematics_epoch(s) != e1);
+  occ_mbd_state_free(s);
+  occ_mbd_model_free(m);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(builder_rejects_bad_bodies),
+      cmocka_unit_test(kinematics_epoch),
       cmocka_unit_test(builder_rejects_bad_characteristics_sensors_pulses),
       cmocka_unit_test(divergence_is_reported_with_time),
       cmocka_unit_test(element_failures),
