@@ -33,7 +33,10 @@ occ_status occ_model_build(const occ_model_desc *d, const occ_mbd_pulse_spec *pu
                            occ_model *out, occ_error *err);
 void occ_model_free(occ_model *m);
 
-/* the contact force element of one run: embed-first, attach with occ_mbd_state_add_force */
+/* the contact force element of one run: embed-first, attach with occ_mbd_state_add_force.
+ * It belongs to one state (its histories are that run's; its cached geometry is keyed on the
+ * state and its kinematics epoch, occ_mbd_kinematics_epoch): a run with another state
+ * initializes an element of its own */
 typedef struct occ_contact_element {
   occ_mbd_force base;                 /* must be first */
   const occ_model *model;
