@@ -279,9 +279,18 @@ void occ_model_surface_world(const occ_model *m, const occ_mbd_state *s, size_t 
 /* velocity (drawing frame) of the material point of engine body bi at the world point pe
  * (engine frame) */
 static void material_velocity(const occ_mbd_state *s, int bi, const double pe[2], double v[2]) {
-  double rel[2] = {pe[0] - s->xpos[2 * bi], pe[1] - s->xpos[2 * bi + 1]}, local[2], ve[2];
-  occ_mbd_vehicle_to_body(s, bi, rel, local);
-  occ_mbd_point_velocity(s, bi, local, ve);
+  double rel[2] = {pe[0] - s->xpos[2 * bi], pe[1] - s->xpos[2 * bi + 1]}, ve[2];
+  /* occ_mbd_vehicle_to_body then occ_mbd_point_velocity written out (session 5: two calls
+   * into src/mechanics per touching pair and evaluation), their very operations: R(-theta)
+   * rel, the point R(theta) local + origin, v_O + w x p */
+  double c = s->xcs[2 * bi], sn = s->xcs[2 * bi + 1], msn = -sn;
+  double l0 = c * rel[0] + msn * rel[1], l1 = -msn * rel[0] + c * rel[1];
+  double p0 = c * l0 + sn * l1, p1 = -sn * l0 + c * l1;
+  p0 += s->xpos[2 * bi];
+  p1 += s->xpos[2 * bi + 1];
+  const double *vb = s->cvel + 3 * bi;
+  ve[0] = vb[1] + vb[0] * p1;
+  ve[1] = vb[2] - vb[0] * p0;
   flip(ve, v);
 }
 
