@@ -142,11 +142,10 @@ void occ_mbd_kinematics(const occ_mbd_model *m, occ_mbd_state *s) {
     double com1 = (-sn * bc[0] + c * bc[1]) + x1;
     double mass = bmass[i];
     double *I = Iwa + 9 * i;
+    // (I[4] = I[8] = m and I[5] = I[7] = 0 do not change: occ_mbd_state_create sets them)
     I[0] = binertia[i] + mass * (com0 * com0 + com1 * com1);
     I[1] = I[3] = mass * com1;
     I[2] = I[6] = -mass * com0;
-    I[4] = I[8] = mass;
-    I[5] = I[7] = 0.0;
   }
 }
 

@@ -220,6 +220,11 @@ occ_mbd_state *occ_mbd_state_create(const occ_mbd_model *m, const occ_mbd_option
     occ_fail(err, OCC_ERR_NOMEM, "multibody state: out of memory");
     return NULL;
   }
+  // the constant entries of the spatial inertias (kinematics.c writes the others)
+  for (int i = 0; i < m->nbody; ++i) {
+    in->Iw[9 * i + 4] = in->Iw[9 * i + 8] = m->body_mass[i];
+    in->Iw[9 * i + 5] = in->Iw[9 * i + 7] = 0.0;
+  }
   // which dofs are rotations (for the divergence bounds)
   for (int i = 0; i < m->nbody; ++i) {
     int a = m->jnt_dofadr[i];
