@@ -21,6 +21,11 @@ typedef struct occ_model {
   int *body_index;          /* (desc.nbodies) engine body of each description body */
   int *sensor_index;        /* (desc.nsensors) engine sensor of each description sensor */
   int *sensor_output;       /* (desc.nsensors) which of its outputs (0, 1, 2), -1 resultant */
+  /* what occ_model_channels reads of each description sensor, packed at the build (session
+   * 5; NULL in a model not made by occ_model_build: then read from the descriptions) */
+  int *chan_adr;            /* (desc.nsensors) its output's first value in sensordata */
+  double *chan_scale;       /* (desc.nsensors) its scale */
+  unsigned char *chan_rel;  /* (desc.nsensors) 1: a position or coordinate (origin subtracted) */
 } occ_model;
 
 /* builds the engine model of d (checked first) with the vehicle pulse (may be NULL) */
@@ -28,7 +33,10 @@ occ_status occ_model_build(const occ_model_desc *d, const occ_mbd_pulse_spec *pu
                            occ_model *out, occ_error *err);
 void occ_model_free(occ_model *m);
 
-/* the contact force element of one run: embed-first, attach with occ_mbd_state_add_force */
+/* the contact force element of one run: embed-first, attach with occ_mbd_state_add_force.
+ * It belongs to one state (its histories are that run's; its cached geometry is keyed on the
+ * state and its kinematics epoch, occ_mbd_kinematics_epoch): a run with another state
+ * initializes an element of its own */
 typedef struct occ_contact_element {
   occ_mbd_force base;                 /* must be first */
   const occ_model *model;

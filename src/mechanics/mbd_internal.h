@@ -83,6 +83,8 @@ struct occ_mbd_state_internal {
   double *Dinv;   /* (nbody x 9) (S^T IA S)^-1, ndof x ndof row major */
   double *uu;     /* (nbody x 3) tau - S^T pA */
   double *fb;     /* (nbody x 3) body force for RNEA and reactions */
+  double *hlin;   /* (nbody x 2) [kg m/s] the linear momentum (rows 1, 2 of Iw v) of the last
+                     ABA's pass 1, which the field's power in occ_mbd_rhs reads (session 5) */
   double *tau;    /* (nv) scratch */
   int *dof_rot;   /* (nv) 1 for a rotation, 0 for a translation */
 
@@ -91,8 +93,14 @@ struct occ_mbd_state_internal {
    * bits (the evaluation after a commit, the settling loop) returns at once */
   double *kin_q;  /* (2 nv) q then qd */
   bool kin_valid; /* kin_q holds the inputs of the current kinematics */
+  unsigned long kin_epoch; /* incremented at each recomputation (occ_mbd_kinematics_epoch) */
   /* the pulse segment of the last look-up (a hint: the result does not depend on it) */
   int pulse_lo;
+  /* the vehicle's acceleration at the time of the last look-up (session 5: an evaluation
+   * and the output after it asked for the same time three to four times) */
+  bool acc_valid;       /* acc_t, acc hold a look-up of this run's pulse */
+  double acc_t;         /* [s] */
+  double acc[2];        /* [m/s^2] */
 
   /* linearly implicit Euler (docs/mechanics.md, "Implicit springs and dampers") */
   bool lin;             /* this run steps implicitly: evaluations record linearizations */
@@ -170,6 +178,26 @@ static inline void occ_sp_mul(const double A[9], const double v[3], double out[3
 }
 static inline double occ_sp_dot(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* occ_mbd_point_position and occ_mbd_point_velocity in line, for the sensors (the public
+ * functions are these; the same operations, so the same bits) */
+static inline void mbd_point_position(const occ_mbd_state *s, int body, const double p[2],
+                                      double out[2]) {
+  double c = s->xcs[2 * body], sn = s->xcs[2 * body + 1];
+  out[0] = c * p[0] + sn * p[1];
+  out[1] = -sn * p[0] + c * p[1];
+  out[0] += s->xpos[2 * body];
+  out[1] += s->xpos[2 * body + 1];
+}
+static inline void mbd_point_velocity(const occ_mbd_state *s, int body, const double p_local[2],
+                                      double out[2]) {
+  double p[2];
+  mbd_point_position(s, body, p_local, p);
+  // v_P = v_O + w x p, with w x r = (w r_z, -w r_x)
+  const double *v = s->cvel + 3 * body;
+  out[0] = v[1] + v[0] * p[1];
+  out[1] = v[2] - v[0] * p[0];
 }
 
 /* sin and cos of x together, for the body angles of the kinematics (the dearest libm call of

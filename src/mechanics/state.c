@@ -63,6 +63,7 @@ void occ_mbd_state_free(occ_mbd_state *s) {
     free(in->Dinv);
     free(in->uu);
     free(in->fb);
+    free(in->hlin);
     free(in->tau);
     free(in->dof_rot);
     free(in->kin_q);
@@ -202,6 +203,7 @@ occ_mbd_state *occ_mbd_state_create(const occ_mbd_model *m, const occ_mbd_option
   in->Dinv = zalloc(9 * nb, sizeof(double), &bad);
   in->uu = zalloc(3 * nb, sizeof(double), &bad);
   in->fb = zalloc(3 * nb, sizeof(double), &bad);
+  in->hlin = zalloc(2 * nb, sizeof(double), &bad);
   in->tau = zalloc(nv, sizeof(double), &bad);
   in->dof_rot = zalloc(nv, sizeof(int), &bad);
   in->kin_q = zalloc(2 * nv, sizeof(double), &bad);
@@ -217,6 +219,11 @@ occ_mbd_state *occ_mbd_state_create(const occ_mbd_model *m, const occ_mbd_option
     occ_mbd_state_free(s);
     occ_fail(err, OCC_ERR_NOMEM, "multibody state: out of memory");
     return NULL;
+  }
+  // the constant entries of the spatial inertias (kinematics.c writes the others)
+  for (int i = 0; i < m->nbody; ++i) {
+    in->Iw[9 * i + 4] = in->Iw[9 * i + 8] = m->body_mass[i];
+    in->Iw[9 * i + 5] = in->Iw[9 * i + 7] = 0.0;
   }
   // which dofs are rotations (for the divergence bounds)
   for (int i = 0; i < m->nbody; ++i) {
@@ -299,6 +306,7 @@ occ_status occ_mbd_state_set_pulse(occ_mbd_state *s, const occ_mbd_pulse_spec *p
   in->own_pulse = copy;
   in->npulse = (int)n;
   in->pulse_lo = 0;
+  in->acc_valid = false;
   in->pulse_t = copy;
   in->pulse_ax = copy + n;
   in->pulse_az = copy + 2 * n;

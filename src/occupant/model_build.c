@@ -43,6 +43,9 @@ void occ_model_free(occ_model *m) {
   free(m->body_index);
   free(m->sensor_index);
   free(m->sensor_output);
+  free(m->chan_adr);
+  free(m->chan_scale);
+  free(m->chan_rel);
   memset(m, 0, sizeof *m);
 }
 
@@ -221,6 +224,20 @@ occ_status occ_model_build(const occ_model_desc *d, const occ_mbd_pulse_spec *pu
     if (!out->mbd) st = OCC_ERR_INVALID;
   }
   occ_mbd_builder_free(b);
+  if (st == OCC_OK) {
+    size_t ns = out->desc.nsensors;
+    out->chan_adr = calloc(ns + 1, sizeof *out->chan_adr);
+    out->chan_scale = calloc(ns + 1, sizeof *out->chan_scale);
+    out->chan_rel = calloc(ns + 1, sizeof *out->chan_rel);
+    if (!out->chan_adr || !out->chan_scale || !out->chan_rel)
+      st = occ_fail(err, OCC_ERR_NOMEM, "out of memory building '%s'", d->name);
+    for (size_t i = 0; st == OCC_OK && i < ns; ++i) {
+      occ_sensor_type t = out->desc.sensors[i].type;
+      out->chan_adr[i] = out->mbd->sensor_adr[out->sensor_index[i]];
+      out->chan_scale[i] = out->desc.sensors[i].scale;
+      out->chan_rel[i] = t == OCC_SENSOR_POSITION || t == OCC_SENSOR_COORDINATE;
+    }
+  }
   if (st != OCC_OK) occ_model_free(out);
   return st;
 }
@@ -262,9 +279,18 @@ void occ_model_surface_world(const occ_model *m, const occ_mbd_state *s, size_t 
 /* velocity (drawing frame) of the material point of engine body bi at the world point pe
  * (engine frame) */
 static void material_velocity(const occ_mbd_state *s, int bi, const double pe[2], double v[2]) {
-  double rel[2] = {pe[0] - s->xpos[2 * bi], pe[1] - s->xpos[2 * bi + 1]}, local[2], ve[2];
-  occ_mbd_vehicle_to_body(s, bi, rel, local);
-  occ_mbd_point_velocity(s, bi, local, ve);
+  double rel[2] = {pe[0] - s->xpos[2 * bi], pe[1] - s->xpos[2 * bi + 1]}, ve[2];
+  /* occ_mbd_vehicle_to_body then occ_mbd_point_velocity written out (session 5: two calls
+   * into src/mechanics per touching pair and evaluation), their very operations: R(-theta)
+   * rel, the point R(theta) local + origin, v_O + w x p */
+  double c = s->xcs[2 * bi], sn = s->xcs[2 * bi + 1], msn = -sn;
+  double l0 = c * rel[0] + msn * rel[1], l1 = -msn * rel[0] + c * rel[1];
+  double p0 = c * l0 + sn * l1, p1 = -sn * l0 + c * l1;
+  p0 += s->xpos[2 * bi];
+  p1 += s->xpos[2 * bi + 1];
+  const double *vb = s->cvel + 3 * bi;
+  ve[0] = vb[1] + vb[0] * p1;
+  ve[1] = vb[2] - vb[0] * p0;
   flip(ve, v);
 }
 
@@ -275,21 +301,33 @@ static void material_velocity(const occ_mbd_state *s, int bi, const double pe[2]
  * poses it was computed from, compared bit for bit, so the result is the same as computing
  * it afresh every time. */
 struct occ_contact_work {
-  int nbody;                /* engine bodies in the key */
-  double *key;              /* (5 nbody) xpos (2), xang, xcs (2) of every body [m, rad, -] */
-  bool valid;               /* key, pose, surf and geom hold a computed set */
-  occ_ellipse_pose *pose;   /* (desc.nellipses) drawing frame */
+  int nbody;                /* engine bodies */
+  /* the kinematics pose, surf and geom were computed from: the state and its kinematics
+   * epoch (occ_mbd_kinematics_epoch; session 5, before a copy of xpos, xang and xcs of
+   * every body compared bit for bit, 0.5 k instructions a step) */
+  const occ_mbd_state *kstate;
+  unsigned long kepoch;
+  bool valid;               /* kstate, kepoch, pose, surf and geom hold a computed set */
+  occ_ellipse_pose *pose;   /* (desc.nellipses) drawing frame (the centre of an ellipse without
+                               candidates is not stored: not read) */
+  /* what update_geometry reads of each ellipse's description, packed (session 5: read from
+   * the descriptions, with their names, the loads were half of its cost) */
+  int *ebody;               /* (desc.nellipses) engine body */
+  double *elocal;           /* (4 desc.nellipses) centre in the engine body frame (x, z = -y)
+                               [m], angle in the body [rad], unused */
+  size_t *pair_surf;        /* (desc.ncontacts) surface of each pair */
+  size_t *bsurf, nbsurf;    /* the body-fixed surfaces (moved at every pose) */
   double *cs;               /* (2 desc.nellipses) cos, sin of each ellipse's world angle */
   occ_surface *surf;        /* (desc.nsurfaces) drawing frame */
   occ_contact_geom *geom;   /* (desc.ncontacts) */
   /* the forces of the last commit, with what they depend on besides the poses: the
-   * velocities (cvel) and the histories the commit left. Given those, the evaluation that
+   * velocities (cvel, of the same kinematics epoch) and the histories the commit left. Given those, the evaluation that
    * follows the commit gets the very same forces (docs/mechanics.md, "Speed of the full
    * occupant"), so it only adds them as loads */
-  double *vkey;                /* (3 nbody) cvel of every body [rad/s, m/s] */
+  unsigned long fepoch;        /* the kinematics epoch of the commit (its cvel too) */
   occ_contact_history *hkey;   /* (desc.ncontacts) the histories after the commit */
   occ_contact_force *force;    /* (desc.ncontacts) */
-  bool fvalid;                 /* vkey, hkey and force hold a commit's for the current poses */
+  bool fvalid;                 /* fepoch, hkey and force hold a commit's for the current poses */
   /* The broadphase (docs/mechanics.md, "Speed of the full occupant", session 4): the pairs of
    * each ellipse, grouped (CSR: the pairs of ellipse j are pair_list[pair_start[j] ..
    * pair_start[j + 1] - 1]). A pair against a vehicle-fixed surface whose bounding test
@@ -306,7 +344,7 @@ struct occ_contact_work {
   size_t *ncand;               /* (desc.nellipses) candidates among its pairs (none: only its
                                   centre is computed; its angle, cos and sin are not read) */
   size_t *touch;               /* (desc.ncontacts) the touching pairs of the commit, ascending
-                                  (vkey, hkey and force are read for these only) */
+                                  (hkey and force are read for these only) */
   size_t ntouch;
 };
 
@@ -321,12 +359,14 @@ struct occ_contact_work {
 
 static void work_free(struct occ_contact_work *w) {
   if (!w) return;
-  free(w->key);
   free(w->pose);
+  free(w->ebody);
+  free(w->elocal);
+  free(w->pair_surf);
+  free(w->bsurf);
   free(w->cs);
   free(w->surf);
   free(w->geom);
-  free(w->vkey);
   free(w->hkey);
   free(w->force);
   free(w->pair_start);
@@ -343,12 +383,14 @@ static struct occ_contact_work *work_create(const occ_model *m) {
   struct occ_contact_work *w = calloc(1, sizeof *w);
   if (!w) return NULL;
   w->nbody = m->mbd->nbody;
-  w->key = calloc(5 * (size_t)w->nbody + 1, sizeof *w->key);
   w->pose = calloc(m->desc.nellipses + 1, sizeof *w->pose);
+  w->ebody = calloc(m->desc.nellipses + 1, sizeof *w->ebody);
+  w->elocal = calloc(4 * m->desc.nellipses + 4, sizeof *w->elocal);
+  w->pair_surf = calloc(m->desc.ncontacts + 1, sizeof *w->pair_surf);
+  w->bsurf = calloc(m->desc.nsurfaces + 1, sizeof *w->bsurf);
   w->cs = calloc(2 * m->desc.nellipses + 2, sizeof *w->cs);
   w->surf = calloc(m->desc.nsurfaces + 1, sizeof *w->surf);
   w->geom = calloc(m->desc.ncontacts + 1, sizeof *w->geom);
-  w->vkey = calloc(3 * (size_t)w->nbody + 1, sizeof *w->vkey);
   w->hkey = calloc(m->desc.ncontacts + 1, sizeof *w->hkey);
   w->force = calloc(m->desc.ncontacts + 1, sizeof *w->force);
   size_t ne = m->desc.nellipses, nc = m->desc.ncontacts;
@@ -359,7 +401,7 @@ static struct occ_contact_work *work_create(const occ_model *m) {
   w->lim2 = calloc(ne + 1, sizeof *w->lim2);
   w->ncand = calloc(ne + 1, sizeof *w->ncand);
   w->touch = calloc(nc + 1, sizeof *w->touch);
-  if (!w->key || !w->pose || !w->cs || !w->surf || !w->geom || !w->vkey || !w->hkey ||
+  if (!w->pose || !w->ebody || !w->elocal || !w->pair_surf || !w->bsurf || !w->cs || !w->surf || !w->geom || !w->hkey ||
       !w->force || !w->pair_start || !w->pair_list || !w->cand || !w->c0 || !w->lim2 ||
       !w->ncand || !w->touch) {
     work_free(w);
@@ -374,6 +416,16 @@ static struct occ_contact_work *work_create(const occ_model *m) {
     w->lim2[j] = -1.0; /* test every pair at the first pose */
   }
   w->pair_start[ne] = at;
+  for (size_t j = 0; j < ne; ++j) {
+    const occ_ellipse_desc *ed = &m->desc.ellipses[j];
+    w->ebody[j] = m->body_index[ed->body];
+    w->elocal[4 * j] = ed->center[0];
+    w->elocal[4 * j + 1] = -ed->center[1];
+    w->elocal[4 * j + 2] = ed->angle;
+  }
+  for (size_t k = 0; k < nc; ++k) w->pair_surf[k] = (size_t)m->desc.contacts[k].surface;
+  for (size_t k = 0; k < m->desc.nsurfaces; ++k)
+    if (m->desc.surfaces[k].body >= 0) w->bsurf[w->nbsurf++] = k;
   /* the vehicle's surfaces do not move: the drawing-frame copy once */
   for (size_t k = 0; k < m->desc.nsurfaces; ++k)
     if (m->desc.surfaces[k].body < 0) w->surf[k] = m->desc.surfaces[k].geom;
@@ -382,10 +434,7 @@ static struct occ_contact_work *work_create(const occ_model *m) {
 
 /* the poses of s in the key's layout: equal bits, equal geometry */
 static bool key_matches(const struct occ_contact_work *w, const occ_mbd_state *s) {
-  size_t n = (size_t)w->nbody;
-  return w->valid && memcmp(w->key, s->xpos, 2 * n * sizeof(double)) == 0 &&
-         memcmp(w->key + 2 * n, s->xang, n * sizeof(double)) == 0 &&
-         memcmp(w->key + 3 * n, s->xcs, 2 * n * sizeof(double)) == 0;
+  return w->valid && w->kstate == s && w->kepoch == occ_mbd_kinematics_epoch(s);
 }
 
 /* the poses of the ellipses and surfaces and the geometry of every pair for s's kinematics */
@@ -395,24 +444,32 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
   w->fvalid = false;
   const occ_model *m = e->model;
   /* the body-fixed surfaces (the vehicle's were copied once, work_create) */
-  for (size_t k = 0; k < m->desc.nsurfaces; ++k)
-    if (m->desc.surfaces[k].body >= 0) occ_model_surface_world(m, s, k, &w->surf[k]);
-  for (size_t j = 0; j < m->desc.nellipses; ++j) {
+  for (size_t i = 0; i < w->nbsurf; ++i)
+    occ_model_surface_world(m, s, w->bsurf[i], &w->surf[w->bsurf[i]]);
+  /* in locals: the geometry calls below may write through any pointer, for all the compiler
+   * knows, so it would read these again at every ellipse */
+  const double *xcs = s->xcs, *xpos = s->xpos, *elocal = w->elocal, *c0 = w->c0;
+  const double *lim2 = w->lim2;
+  const int *ebody = w->ebody;
+  const size_t *ncand = w->ncand;
+  const size_t ne = m->desc.nellipses;
+  for (size_t j = 0; j < ne; ++j) {
     /* occ_model_ellipse_pose written out (the same operations, in line): the centre through
      * the body's pose in the engine frame (z = -y), back to the drawing frame */
-    const occ_ellipse_desc *ed = &m->desc.ellipses[j];
-    int be = m->body_index[ed->body];
-    double cb = s->xcs[2 * be], sb = s->xcs[2 * be + 1];
-    double lx = ed->center[0], lz = -ed->center[1];
+    int be = ebody[j];
+    double cb = xcs[2 * be], sb = xcs[2 * be + 1];
+    double lx = elocal[4 * j], lz = elocal[4 * j + 1];
     double px = cb * lx + sb * lz, pz = -sb * lx + cb * lz;
-    px += s->xpos[2 * be];
-    pz += s->xpos[2 * be + 1];
+    px += xpos[2 * be];
+    pz += xpos[2 * be + 1];
+    double cx = px, cy = -pz;
+    double dx = cx - c0[2 * j], dy = cy - c0[2 * j + 1];
+    bool within = dx * dx + dy * dy < lim2[j]; /* NaN: tested below */
+    if (within && ncand[j] == 0) continue;      /* every pair keeps its rejection */
+    const occ_ellipse_desc *ed = &m->desc.ellipses[j];
     occ_ellipse_pose *pose = &w->pose[j];
-    pose->cx = px, pose->cy = -pz;
-    double dx = pose->cx - w->c0[2 * j], dy = pose->cy - w->c0[2 * j + 1];
-    bool within = dx * dx + dy * dy < w->lim2[j]; /* NaN: tested below */
-    if (within && w->ncand[j] == 0) continue;      /* every pair keeps its rejection */
-    pose->angle = s->xang[be] + ed->angle;
+    pose->cx = cx, pose->cy = cy;
+    pose->angle = s->xang[be] + elocal[4 * j + 2];
     pose->a = ed->a, pose->b = ed->b;
     /* cos and sin of the ellipse angle from the body's rotation (xcs) and the ellipse's own
      * angle in the body (cached): angle sum formulas, no sin or cos per evaluation */
@@ -424,8 +481,7 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
       for (size_t i = w->pair_start[j]; i < w->pair_start[j + 1]; ++i) {
         size_t k = w->pair_list[i];
         if (w->cand[k])
-          occ_contact_geometry_cs(pose, cj, sj, &w->surf[m->desc.contacts[k].surface],
-                                  &w->geom[k]);
+          occ_contact_geometry_touch(pose, cj, sj, &w->surf[w->pair_surf[k]], &w->geom[k]);
       }
       continue;
     }
@@ -441,7 +497,7 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
       w->cand[k] = !(slack > BROAD_MARGIN);
       if (w->cand[k]) {
         w->ncand[j]++;
-        occ_contact_geometry_cs(pose, cj, sj, sf, &w->geom[k]);
+        occ_contact_geometry_touch(pose, cj, sj, sf, &w->geom[k]);
       } else {
         occ_contact_geometry_rejected(slack, &w->geom[k]);
         if (slack < smin) smin = slack;
@@ -451,10 +507,8 @@ static void update_geometry(const occ_contact_element *e, const occ_mbd_state *s
     double lim = smin - BROAD_SAFETY; /* > 0: smin > BROAD_MARGIN, or INFINITY (none left out) */
     w->lim2[j] = lim * lim;
   }
-  size_t n = (size_t)w->nbody;
-  memcpy(w->key, s->xpos, 2 * n * sizeof(double));
-  memcpy(w->key + 2 * n, s->xang, n * sizeof(double));
-  memcpy(w->key + 3 * n, s->xcs, 2 * n * sizeof(double));
+  w->kstate = s;
+  w->kepoch = occ_mbd_kinematics_epoch(s);
   w->valid = true;
 }
 
@@ -521,8 +575,7 @@ static void pair_force(const occ_model *m, const occ_mbd_state *s, size_t k,
  * separated pair's force is zero whatever its history, so only the touching pairs' count */
 static bool forces_match(const occ_contact_element *e, const occ_mbd_state *s) {
   const struct occ_contact_work *w = e->work;
-  if (!w->fvalid || memcmp(w->vkey, s->cvel, 3 * (size_t)w->nbody * sizeof(double)) != 0)
-    return false;
+  if (!w->fvalid || w->kstate != s || w->fepoch != occ_mbd_kinematics_epoch(s)) return false;
   for (size_t i = 0; i < w->ntouch; ++i) {
     size_t k = w->touch[i];
     if (memcmp(&w->hkey[k].depth_max, &e->history[k].depth_max, sizeof(double)) != 0 ||
@@ -584,7 +637,7 @@ static int contact_commit(occ_mbd_force *base, const occ_mbd_model *mm, const oc
     e->work->force[k] = f;
     e->work->hkey[k] = e->history[k];
   }
-  memcpy(e->work->vkey, s->cvel, 3 * (size_t)e->work->nbody * sizeof(double));
+  e->work->fepoch = occ_mbd_kinematics_epoch(s); /* update_geometry set kstate = s */
   e->work->fvalid = true;
   return 0;
 }
@@ -626,10 +679,26 @@ void occ_contact_element_free(occ_contact_element *e) {
 
 void occ_model_channels(const occ_model *m, const occ_mbd_state *s, const double *origin,
                         double *values) {
-  for (size_t i = 0; i < m->desc.nsensors; ++i) {
+  const size_t ns = m->desc.nsensors;
+  const int *outk = m->sensor_output;
+  if (m->chan_adr) {
+    /* the loop below with the packed per-sensor data (the same operations) */
+    const int *adr = m->chan_adr;
+    const double *scale = m->chan_scale, *sd = s->sensordata;
+    const unsigned char *rel = m->chan_rel;
+    for (size_t i = 0; i < ns; ++i) {
+      const double *o = sd + adr[i];
+      int k = outk[i];
+      double v = k < 0 ? hypot(o[0], o[1]) : o[k];
+      values[i] = scale[i] * v;
+      if (origin && rel[i]) values[i] -= origin[i];
+    }
+    return;
+  }
+  for (size_t i = 0; i < ns; ++i) {
     int adr = m->mbd->sensor_adr[m->sensor_index[i]];
     const double *o = s->sensordata + adr;
-    int k = m->sensor_output[i];
+    int k = outk[i];
     double v = k < 0 ? hypot(o[0], o[1]) : o[k];
     values[i] = m->desc.sensors[i].scale * v;
     occ_sensor_type t = m->desc.sensors[i].type;
