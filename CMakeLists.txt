@@ -27,6 +27,15 @@ if(OCCUSIM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Release builds (the benchmarks, scripts/bench.sh) are linked with link-time optimization: the
+# time step calls across files (force elements, point kinematics), and inlining them there is
+# 3-5 % of an event's CPU. Results are bit-identical: ISO C mode keeps -ffp-contract=off.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT OCCUSIM_IPO_SUPPORTED LANGUAGES C)
+if(OCCUSIM_IPO_SUPPORTED AND NOT OCCUSIM_SANITIZE AND NOT OCCUSIM_FUZZ)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+endif()
+
 # POSIX (mkstemp, rename, mkdir, strdup) with strict C17
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 
