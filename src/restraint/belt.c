@@ -51,13 +51,31 @@ static inline double pwl_slope_from(const double *x, const double *y, size_t n, 
   return y[i] + *dy * (v - x[i]);
 }
 
+/* pwl with the segment search started from *seg (left at the segment found): the same
+ * segment as pwl's search from the first (x[i] < v <= x[i+1], the first for v <= x[0], the
+ * last for v >= x[n-1]) and the same arithmetic, so the same value */
+static inline double pwl_from(const double *x, const double *y, size_t n, double v, size_t *seg) {
+  if (n == 1) return y[0];
+  size_t i = *seg < n - 1 ? *seg : n - 2;
+  while (i > 0 && v <= x[i]) --i;
+  while (i + 2 < n && v > x[i + 1]) ++i;
+  *seg = i;
+  return y[i] + (y[i + 1] - y[i]) * (v - x[i]) / (x[i + 1] - x[i]);
+}
+
 /* the strain shift of the unloading curve for largest strain eps_max: the unloading curve
  * shifted by d passes through the loading curve there, F_u(eps_max - d) = F_l(eps_max)
- * (LS-DYNA *MAT_SEATBELT convention) */
-static double unload_shift(const occ_webbing *w, double eps_max) {
+ * (LS-DYNA *MAT_SEATBELT convention); seg[0], seg[1]: where the searches of the loading and
+ * unloading curves start (the same index serves the unloading curve as a function of force) */
+static double unload_shift_from(const occ_webbing *w, double eps_max, size_t seg[2]) {
   if (w->nunload < 2) return 0.0;
-  double fmax_l = pwl(w->load_strain, w->load_force, w->nload, eps_max);
-  return eps_max - pwl(w->unload_force, w->unload_strain, w->nunload, fmax_l);
+  double fmax_l = pwl_from(w->load_strain, w->load_force, w->nload, eps_max, &seg[0]);
+  return eps_max - pwl_from(w->unload_force, w->unload_strain, w->nunload, fmax_l, &seg[1]);
+}
+
+static double unload_shift(const occ_webbing *w, double eps_max) {
+  size_t seg[2] = {0, 0};
+  return unload_shift_from(w, eps_max, seg);
 }
 
 /* tension and dT/deps at eps, with largest strain eps_max and its shift d; seg[0] and seg[1]
@@ -591,6 +609,32 @@ static double chain_tension(double x, void *v, double *dTdx) {
   return T0;
 }
 
+/* a chain at the step's start: every field the solves read before they write it (the
+ * whole struct is not cleared: most of it is the arrays' unused tails and the Newton's
+ * scratch, which each solve writes first); R, shift, seg, ratio and mode are set by the
+ * caller */
+static void chain_init(chain *c, const occ_belt_params *p, const occ_belt_state *s, double x0) {
+  c->p = p;
+  c->s = s;
+  c->m = p->npoints - 1;
+  c->x0 = x0;
+  memset(c->f, 0, sizeof c->f);
+  memset(c->mode, 0, sizeof c->mode);
+  memset(c->memo_r, 0, sizeof c->memo_r); /* no tension evaluated yet */
+  c->tol = p->tension_tol > 0 ? p->tension_tol : 1e-6;
+  c->iterations = 0;
+  c->worst = 0.0;
+  c->row0 = 1;
+  c->spool_locked = false;
+  c->spool_target = c->spool_lock = c->spool_comp = 0.0;
+  c->active_limit = c->unconverged = c->coupled_ok = c->coupled_failed = 0;
+  c->warm = s->flow;
+  c->warm_prev = s->flow_prev;
+  c->warm_used = false;
+  c->solved = false;
+  c->x_solved = 0.0;
+}
+
 occ_status occ_belt_step(const occ_belt_params *p, occ_belt_state *s, const occ_belt_input *in,
                          occ_error *err) {
   size_t n = p->npoints;
@@ -606,20 +650,15 @@ occ_status occ_belt_step(const occ_belt_params *p, occ_belt_state *s, const occ_
   occ_retractor_state r0 = s->retractor;
   if (p->has_retractor) occ_retractor_sense(&p->retractor, &r0, t0, in->a_vehicle);
   chain c;
-  memset(&c, 0, sizeof c);
-  c.p = p;
-  c.s = s;
-  c.m = n - 1;
-  c.x0 = r0.spool_out;
-  c.tol = p->tension_tol > 0 ? p->tension_tol : 1e-6;
-  c.row0 = 1;
-  c.warm = s->flow;
-  c.warm_prev = s->flow_prev;
+  chain_init(&c, p, s, r0.spool_out);
   for (size_t i = 0; i < c.m; ++i) {
     c.R[i] = s->rest[i];
     if (!(s->shift_at[i] == s->strain_max[i]) || s->strain_max[i] == 0.0) {
-      /* the shift changes only with the largest strain: computed again when that grows */
-      s->shift[i] = unload_shift(&p->webbing, s->strain_max[i]);
+      /* the shift changes only with the largest strain: computed again when that grows (the
+       * look-ups start where the last step's tension found the curves: the strain reached
+       * the largest one then) */
+      size_t hint[2] = {s->seg_load[i], s->seg_unload[i]};
+      s->shift[i] = unload_shift_from(&p->webbing, s->strain_max[i], hint);
       s->shift_at[i] = s->strain_max[i];
     }
     c.shift[i] = s->shift[i];

@@ -12,9 +12,15 @@ static void belt_input(const occ_belt_element *e, const occ_mbd_model *m, const 
   memset(in, 0, sizeof *in);
   in->t = occ_mbd_time(s);
   in->dt = e->positioned ? fmax(0.0, in->t - e->t_committed) : 0.0;
-  double a[2];
-  occ_mbd_vehicle_acc(m, s, in->t, a);
-  in->a_vehicle = a[0];
+  /* the vehicle's acceleration is read only by the retractor's vehicle-sensitive sensor,
+   * which looks at it while the spool is free and has not yet sensed (occ_retractor_sense);
+   * after that (nearly the whole event) it stays 0 here and the look-up is saved */
+  const occ_retractor_state *rs = &e->committed.retractor;
+  if (e->p->has_retractor && e->positioned && !rs->locked && rs->t_sensed < 0) {
+    double a[2];
+    occ_mbd_vehicle_acc(m, s, in->t, a);
+    in->a_vehicle = a[0];
+  }
   for (size_t j = 0; j < e->p->npoints; ++j) {
     const occ_belt_point *q = &e->p->point[j];
     if (q->kind != OCC_BELT_BODY) continue;
