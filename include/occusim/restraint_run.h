@@ -62,6 +62,12 @@ typedef struct occ_restraint_energy {
   double joints_thoracic;/* J, part of joints: the thoracic characteristic */
 } occ_restraint_energy;
 occ_restraint_energy occ_restraint_run_energy(const occ_restraint_run *r);
+/* The energy bookkeeping costs a kinetic energy at every output sample. A run recording every
+ * channel (occusim run, occ_scenario_run_restrained) always keeps it; a run recording a channel
+ * selection (occ_run_options.channels, as a study's runs do) keeps it only when requested here
+ * before the run (default: not kept, occ_restraint_run_energy all 0). Such a run also computes
+ * only the restraint channels it records (the torso line's start is always taken). */
+void occ_restraint_run_set_energy(occ_restraint_run *r, bool on);
 
 /* the torso line's angle from vertical at the event's start, forward + (deg) */
 double occ_restraint_run_torso_lean_deg(const occ_restraint_run *r);

@@ -135,6 +135,7 @@ struct occ_restraint_run {
   double *rec_q;                /* (rec_max * nv) coordinates */
   size_t nv;                    /* coordinates per kept state */
   /* energy bookkeeping, from the samples of the event state */
+  bool energy_wanted;           /* the energy bookkeeping also when a selection is recorded */
   bool have_energy0;
   double ke0;                   /* J */
   occ_restraint_energy energy;
@@ -532,43 +533,10 @@ static void keep(const occ_restraint_run *r, const occ_mbd_state *s, const occ_b
   out->gauge = gauge_kPa;
 }
 
-static void ext_sample(occ_run_extension *self, const occ_model *m, const occ_mbd_state *s,
-                       double *v) {
-  occ_restraint_run *r = (occ_restraint_run *)self;
-  const occ_belt_state *b = r->belt_index >= 0 && r->belt_el.positioned ? &r->belt_el.committed : NULL;
-  const occ_airbag_state *a = r->bag_index >= 0 && r->bag_el.started ? &r->bag_el.committed : NULL;
-  v[0] = b ? occ_belt_shoulder_force(&r->belt, b) : 0;
-  v[1] = b ? occ_belt_lap_force(&r->belt, b) : 0;
-  v[2] = b ? 1000 * occ_belt_payout(b) : 0;
-  v[3] = b ? 1000 * occ_belt_pull_in(b) : 0;
-  v[4] = a ? fmax(0.0, a->p - r->bag.p_ambient) / 1000 : 0;
-  /* the torso line's (H-point to C7) rotation since the start, rearward + (seed 000's sign
-   * and its Eq. 3: the head and upper torso as one body turning about the H-point) */
-  static const double RAD_DEG = 180.0 / 3.14159265358979323846;
-  double phi, rate;
-  torso_line(r, s, &phi, &rate);
-  if (!r->have_torso0) r->torso_angle0 = phi, r->have_torso0 = true;
-  v[5] = (r->torso_angle0 - phi) * RAD_DEG;
-  v[6] = -rate * RAD_DEG;
-  /* the belt's moment about the H-point on the bodies above the pelvis, rearward + (the
-   * engine's angles are rearward +: M_y = dz F_x - dx F_z; seed 000 Eq. 1) */
-  v[7] = 0;
-  if (b) {
-    double ph[2];
-    static const double O[2] = {0, 0};
-    occ_mbd_point_position(s, r->pelvis_body, O, ph);
-    for (size_t j = 0; j < r->belt.npoints; ++j) {
-      const occ_belt_point *q = &r->belt.point[j];
-      int bj = q->body;
-      if (q->kind != OCC_BELT_BODY || bj < 0 || bj == r->pelvis_body ||
-          m->mbd->body_parent[bj] == -1)
-        continue;
-      double local[2] = {q->local[0], q->local[2]}, p[2];
-      occ_mbd_point_position(s, bj, local, p);
-      v[7] += (p[1] - ph[1]) * b->force_xz[j][0] - (p[0] - ph[0]) * b->force_xz[j][1];
-    }
-  }
-  /* energy: kinetic energy relative to the vehicle and the works integrated by the engine */
+/* the energy bookkeeping at an output sample: kinetic energy relative to the vehicle and
+ * the works integrated by the engine */
+static void sample_energy(occ_restraint_run *r, const occ_model *m, const occ_mbd_state *s,
+                          const occ_belt_state *b, const occ_airbag_state *a) {
   double ke = occ_mbd_kinetic_energy(m->mbd, s);
   if (!r->have_energy0) r->ke0 = ke, r->have_energy0 = true;
   occ_restraint_energy *en = &r->energy;
@@ -601,6 +569,52 @@ static void ext_sample(occ_run_extension *self, const occ_model *m, const occ_mb
   }
   en->belt_own = b ? b->work : 0;
   en->airbag_own = a ? a->work : 0;
+}
+
+static void ext_sample(occ_run_extension *self, const occ_model *m, const occ_mbd_state *s,
+                       double *v) {
+  occ_restraint_run *r = (occ_restraint_run *)self;
+  const occ_belt_state *b = r->belt_index >= 0 && r->belt_el.positioned ? &r->belt_el.committed : NULL;
+  const occ_airbag_state *a = r->bag_index >= 0 && r->bag_el.started ? &r->bag_el.committed : NULL;
+  /* a run recording a channel selection (a study's: self->want) computes the channels it
+   * records, the torso line's start and, when requested (occ_restraint_run_set_energy), the
+   * energy bookkeeping; a run recording every channel computes everything */
+  const bool *want = self->want;
+  bool energy = !want || r->energy_wanted;
+  v[0] = b ? occ_belt_shoulder_force(&r->belt, b) : 0;
+  v[1] = b ? occ_belt_lap_force(&r->belt, b) : 0;
+  v[2] = b ? 1000 * occ_belt_payout(b) : 0;
+  v[3] = b ? 1000 * occ_belt_pull_in(b) : 0;
+  v[4] = a ? fmax(0.0, a->p - r->bag.p_ambient) / 1000 : 0;
+  /* the torso line's (H-point to C7) rotation since the start, rearward + (seed 000's sign
+   * and its Eq. 3: the head and upper torso as one body turning about the H-point) */
+  static const double RAD_DEG = 180.0 / 3.14159265358979323846;
+  v[5] = v[6] = v[7] = 0;
+  if (!want || want[5] || want[6] || !r->have_torso0) {
+    double phi, rate;
+    torso_line(r, s, &phi, &rate);
+    if (!r->have_torso0) r->torso_angle0 = phi, r->have_torso0 = true;
+    v[5] = (r->torso_angle0 - phi) * RAD_DEG;
+    v[6] = -rate * RAD_DEG;
+  }
+  /* the belt's moment about the H-point on the bodies above the pelvis, rearward + (the
+   * engine's angles are rearward +: M_y = dz F_x - dx F_z; seed 000 Eq. 1) */
+  if (b && (!want || want[7])) {
+    double ph[2];
+    static const double O[2] = {0, 0};
+    occ_mbd_point_position(s, r->pelvis_body, O, ph);
+    for (size_t j = 0; j < r->belt.npoints; ++j) {
+      const occ_belt_point *q = &r->belt.point[j];
+      int bj = q->body;
+      if (q->kind != OCC_BELT_BODY || bj < 0 || bj == r->pelvis_body ||
+          m->mbd->body_parent[bj] == -1)
+        continue;
+      double local[2] = {q->local[0], q->local[2]}, p[2];
+      occ_mbd_point_position(s, bj, local, p);
+      v[7] += (p[1] - ph[1]) * b->force_xz[j][0] - (p[0] - ph[0]) * b->force_xz[j][1];
+    }
+  }
+  if (energy) sample_energy(r, m, s, b, a);
   /* a snapshot for the figure, a frame for the animation (storage from attach) */
   if (r->snap_q && r->snap_taken < r->nsnap && s->time >= r->snap_t[r->snap_taken] - 1e-9) {
     int k = r->snap_taken++;
@@ -724,6 +738,8 @@ int occ_restraint_run_frame(const occ_restraint_run *r, size_t k, occ_restraint_
   unkeep(r, &r->rec[k], r->rec_q + k * r->nv, out);
   return 1;
 }
+
+void occ_restraint_run_set_energy(occ_restraint_run *r, bool on) { r->energy_wanted = on; }
 
 void occ_restraint_run_set_stage_coupling(occ_restraint_run *r, bool stage) {
   r->stage_coupling = stage;
