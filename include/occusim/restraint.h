@@ -49,6 +49,11 @@ typedef struct occ_restraint_summary {
   double belt_payout_mm;          /* largest spool payout */
   double pretensioner_pull_in_mm; /* webbing pulled in by the pyrotechnic pretensioner */
   double airbag_pressure_kPa;     /* peak gauge pressure */
+  /* the belt solver's counts since positioning (occ_belt_state; 0 without a belt) */
+  long belt_active_limit;         /* -, webbing solves whose stick/slip set did not settle */
+  long belt_unconverged;          /* -, webbing solves left above the tolerance */
+  long belt_coupled_ok;           /* -, spool balances solved (and used) by the coupled Newton */
+  long belt_coupled_failed;       /* -, coupled Newtons not proven (the root used instead) */
 } occ_restraint_summary;
 
 /* from the run's states (either may be NULL: its values are 0) */

@@ -103,10 +103,14 @@ double occ_retractor_solve(const occ_retractor_params *p, const occ_retractor_st
 typedef bool (*occ_spool_coupled_fn)(void *ctx, bool locked, double target, double lock_pos,
                                      double compliance, double x_guess, double *x);
 
-/* occ_retractor_solve with coupled (may be NULL) tried before each root on f */
+/* occ_retractor_solve with coupled (may be NULL) tried before each root on f. unused (may be
+ * NULL) receives how many of coupled's proven answers were not used: the balance at the load
+ * limit, tried first while the limiter pays out, is dropped when the pawl it needs is not
+ * beyond the one held (the belt's coupled_ok counts only the balances used) */
 double occ_retractor_solve_coupled(const occ_retractor_params *p, const occ_retractor_state *s0,
                                    double t, double dt, occ_spool_tension_fn f,
-                                   occ_spool_coupled_fn coupled, void *ctx, double *lock_pos);
+                                   occ_spool_coupled_fn coupled, void *ctx, double *lock_pos,
+                                   int *unused);
 
 /* commits the step: spool position x, pawl position lock_pos, final tension (N) */
 void occ_retractor_commit(const occ_retractor_params *p, occ_retractor_state *s, double t,

@@ -14,6 +14,7 @@
 #define OCCUSIM_SIM_EVAL_H
 
 #include "occusim/injury.h"
+#include "occusim/restraint.h"
 #include "occusim/scenario.h"
 #include "occusim/status.h"
 #include "occusim/study.h"
@@ -92,6 +93,8 @@ typedef struct occ_sim_outcome {
   double wall_time_s;             /* s, wall time of the run and its assessment */
   bool shared_pulse;              /* the run used the prepared pulse */
   bool shared_settling;           /* the run started from the prepared settled state */
+  bool belt_fitted;               /* the run had a belt: restraint's belt_* counts are its */
+  occ_restraint_summary restraint; /* the restraint's peaks and the belt solver's counts */
 } occ_sim_outcome;
 
 /* Runs one design: the base scenario, the fixed overrides, then keys[i] = values[i]

@@ -73,6 +73,12 @@ typedef struct occ_eval_result {
   double constraints[OCC_STUDY_MAX_CONSTRAINTS]; /* the constrained quantities, as computed */
   double wall_time_s;                            /* wall time of the evaluation, s (set by the engine) */
   char message[OCC_STUDY_MESSAGE_SIZE];          /* why it failed; empty when ok */
+  /* the belt solver's counts of a simulation with a belt (occ_restraint_summary; stored in
+   * the database's belt_* columns, NULL there when has_belt_solver is false: no belt, or a
+   * problem that is not a simulation) */
+  bool has_belt_solver;
+  long belt_active_limit, belt_unconverged; /* -, webbing solves unsettled, unconverged */
+  long belt_coupled_ok, belt_coupled_failed; /* -, coupled spool balances used, given up */
 } occ_eval_result;
 
 /* Evaluates design x (problem->n_vars values, in the variables' order and units) and fills

@@ -670,9 +670,12 @@ occ_status occ_belt_step(const occ_belt_params *p, occ_belt_state *s, const occ_
     c.mode[j] = s->slip[j];
   }
   double x = r0.spool_out, lock = r0.lock_pos;
-  if (p->has_retractor)
+  if (p->has_retractor) {
+    int unused = 0;
     x = occ_retractor_solve_coupled(&p->retractor, &r0, t0, in->dt, chain_tension, chain_coupled,
-                                    &c, &lock);
+                                    &c, &lock, &unused);
+    c.coupled_ok -= unused; /* a balance at the load limit not taken is not counted */
+  }
   chain_solve(&c, x);
   for (size_t i = 0; i < c.m; ++i) {
     s->rest[i] = max_of(rest_of(&c, i, c.f), MIN_LENGTH);

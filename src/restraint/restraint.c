@@ -104,6 +104,10 @@ occ_restraint_summary occ_restraint_summarize(const occ_belt_state *belt,
     s.lap_belt_force_N = belt->peak_lap;
     s.belt_payout_mm = 1e3 * belt->peak_payout;
     s.pretensioner_pull_in_mm = 1e3 * belt->retractor.pt_pull_in;
+    s.belt_active_limit = belt->active_limit;
+    s.belt_unconverged = belt->unconverged;
+    s.belt_coupled_ok = belt->coupled_ok;
+    s.belt_coupled_failed = belt->coupled_failed;
   }
   if (airbag) s.airbag_pressure_kPa = 1e-3 * airbag->peak_gauge;
   return s;

@@ -237,12 +237,14 @@ static double pulled_lock(solve_ctx *c, double x0, double lock0, double F, doubl
 
 double occ_retractor_solve(const occ_retractor_params *p, const occ_retractor_state *s0, double t,
                            double dt, occ_spool_tension_fn f, void *ctx, double *lock_pos) {
-  return occ_retractor_solve_coupled(p, s0, t, dt, f, NULL, ctx, lock_pos);
+  return occ_retractor_solve_coupled(p, s0, t, dt, f, NULL, ctx, lock_pos, NULL);
 }
 
 double occ_retractor_solve_coupled(const occ_retractor_params *p, const occ_retractor_state *s0,
                                    double t, double dt, occ_spool_tension_fn f,
-                                   occ_spool_coupled_fn coupled, void *ctx, double *lock_pos) {
+                                   occ_spool_coupled_fn coupled, void *ctx, double *lock_pos,
+                                   int *unused) {
+  if (unused) *unused = 0;
   solve_ctx c = {.f = f, .coupled = coupled, .ctx = ctx, .c = film_compliance(p)};
   /* start from the spool's motion continued over the step, bracket on the scale of it */
   double x0 = s0->spool_out + s0->rate * dt;
@@ -276,9 +278,12 @@ double occ_retractor_solve_coupled(const occ_retractor_params *p, const occ_retr
    * tension is above the limit (lock + c T(x) - x and T(x) both decrease in x). Otherwise
    * the locked balance as below. */
   if (coupled && isfinite(limit) && s0->tension >= limit - LIMIT_TOL &&
-      coupled(ctx, false, limit, 0.0, 0.0, x0, &x) && x - c.c * limit > lock) {
-    *lock_pos = x - c.c * limit;
-    return x;
+      coupled(ctx, false, limit, 0.0, 0.0, x0, &x)) {
+    if (x - c.c * limit > lock) {
+      *lock_pos = x - c.c * limit;
+      return x;
+    }
+    if (unused) ++*unused; /* proven, but not this step's balance */
   }
   if (!(coupled && coupled(ctx, true, 0.0, lock, c.c, x0, &x)))
     x = occ_root_newton_decreasing(locked_gap, &c, x0, c.dx0, XTOL, DX_MAX);

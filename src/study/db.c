@@ -84,7 +84,9 @@ static occ_status create_tables(occ_study_db *db, const occ_study_problem *p,
                     "  message TEXT NOT NULL,\n  wall_time_s REAL NOT NULL,\n"
                     "  seed INTEGER NOT NULL,\n  method TEXT NOT NULL,\n"
                     "  generation INTEGER NOT NULL,\n  round INTEGER NOT NULL,\n"
-                    "  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')));\n");
+                    "  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')),\n"
+                    "  belt_active_limit INTEGER,\n  belt_unconverged INTEGER,\n"
+                    "  belt_coupled_ok INTEGER,\n  belt_coupled_failed INTEGER);\n");
   if (!ok) return occ_fail(err, OCC_ERR_INVALID, "%s: too many columns for the study table", db->path);
   occ_status s = exec(db, sql, err);
   if (s != OCC_OK) return s;
@@ -139,8 +141,9 @@ static occ_status load_rows(occ_study_db *db, const occ_study_problem *p, occ_st
   bool ok = append(sql, sizeof sql, &len, "SELECT id");
   ok = ok && append_design_columns(sql, sizeof sql, &len, db, p);
   ok = ok && append(sql, sizeof sql, &len,
-                    ", status, message, wall_time_s, method, generation, round FROM evaluations "
-                    "ORDER BY id");
+                    ", status, message, wall_time_s, method, generation, round"
+                    ", belt_active_limit, belt_unconverged, belt_coupled_ok, belt_coupled_failed"
+                    " FROM evaluations ORDER BY id");
   if (!ok) return occ_fail(err, OCC_ERR_INVALID, "%s: too many columns", db->path);
   sqlite3_stmt *st = NULL;
   if (sqlite3_prepare_v2(db->sql, sql, -1, &st, NULL) != SQLITE_OK)
@@ -187,6 +190,11 @@ static occ_status load_rows(occ_study_db *db, const occ_study_problem *p, occ_st
     if (!method || !occ_study_method_parse(method, &r->method)) r->method = OCC_METHOD_SOBOL;
     r->generation = sqlite3_column_int(st, c++);
     r->round = sqlite3_column_int(st, c++);
+    r->result.has_belt_solver = sqlite3_column_type(st, c) != SQLITE_NULL;
+    r->result.belt_active_limit = (long)sqlite3_column_int64(st, c++);
+    r->result.belt_unconverged = (long)sqlite3_column_int64(st, c++);
+    r->result.belt_coupled_ok = (long)sqlite3_column_int64(st, c++);
+    r->result.belt_coupled_failed = (long)sqlite3_column_int64(st, c++);
     if ((size_t)id > n) n = (size_t)id;
   }
   if (s == OCC_OK && rc != SQLITE_DONE) s = sql_fail(db, err, "reading the evaluations");
@@ -200,14 +208,34 @@ static occ_status load_rows(occ_study_db *db, const occ_study_problem *p, occ_st
   return OCC_OK;
 }
 
+/* a database written before the belt solver's columns (session 5) gets them, NULL in its rows */
+static occ_status add_belt_columns(occ_study_db *db, occ_error *err) {
+  sqlite3_stmt *st = NULL;
+  if (sqlite3_prepare_v2(db->sql, "SELECT count(*) FROM pragma_table_info('evaluations') "
+                         "WHERE name='belt_active_limit'", -1, &st, NULL) != SQLITE_OK)
+    return sql_fail(db, err, "reading the evaluations' columns");
+  bool have = sqlite3_step(st) == SQLITE_ROW && sqlite3_column_int(st, 0) > 0;
+  sqlite3_finalize(st);
+  if (have) return OCC_OK;
+  return exec(db,
+              "BEGIN;\n"
+              "ALTER TABLE evaluations ADD COLUMN belt_active_limit INTEGER;\n"
+              "ALTER TABLE evaluations ADD COLUMN belt_unconverged INTEGER;\n"
+              "ALTER TABLE evaluations ADD COLUMN belt_coupled_ok INTEGER;\n"
+              "ALTER TABLE evaluations ADD COLUMN belt_coupled_failed INTEGER;\n"
+              "COMMIT;",
+              err);
+}
+
 static occ_status prepare_insert(occ_study_db *db, const occ_study_problem *p, occ_error *err) {
   char sql[16384];
   size_t len = 0;
   bool ok = append(sql, sizeof sql, &len, "INSERT INTO evaluations(id");
-  size_t ncols = 1 + p->n_vars + db->n_quantities + 9;
+  size_t ncols = 1 + p->n_vars + db->n_quantities + 9 + 4;
   ok = ok && append_design_columns(sql, sizeof sql, &len, db, p);
   ok = ok && append(sql, sizeof sql, &len,
                     ", violation, status, message, wall_time_s, seed, method, generation, round"
+                    ", belt_active_limit, belt_unconverged, belt_coupled_ok, belt_coupled_failed"
                     ") VALUES (?");
   for (size_t c = 1; c + 1 < ncols && ok; ++c) ok = append(sql, sizeof sql, &len, ", ?");
   ok = ok && append(sql, sizeof sql, &len, ")");
@@ -292,6 +320,7 @@ occ_status occ_study_db_open(const char *path, const occ_study_problem *p, const
       goto fail;
     }
     sqlite3_finalize(st);
+    if ((s = add_belt_columns(db, err)) != OCC_OK) goto fail;
     if ((s = load_rows(db, p, loaded, n_loaded, err)) != OCC_OK) goto fail;
   } else if ((s = create_tables(db, p, definition, err)) != OCC_OK) {
     goto fail;
@@ -332,6 +361,12 @@ occ_status occ_study_db_insert(occ_study_db *db, const occ_study_problem *p,
   sqlite3_bind_text(st, c++, occ_study_method_name(r->method), -1, SQLITE_STATIC);
   sqlite3_bind_int(st, c++, r->generation);
   sqlite3_bind_int(st, c++, r->round);
+  const long belt[4] = {r->result.belt_active_limit, r->result.belt_unconverged,
+                        r->result.belt_coupled_ok, r->result.belt_coupled_failed};
+  for (int k = 0; k < 4; ++k) {
+    if (r->result.has_belt_solver) sqlite3_bind_int64(st, c++, (sqlite3_int64)belt[k]);
+    else sqlite3_bind_null(st, c++);
+  }
   int rc = sqlite3_step(st);
   sqlite3_reset(st);
   if (rc != SQLITE_DONE) return sql_fail(db, err, "storing an evaluation");

@@ -11,7 +11,9 @@
 /* columns the database uses itself; a variable or quantity cannot take these names */
 static const char *const reserved_names[] = {"id",     "status",    "message", "wall_time_s",
                                              "seed",   "method",    "generation", "round",
-                                             "violation", "created_at"};
+                                             "violation", "created_at",
+                                             "belt_active_limit", "belt_unconverged",
+                                             "belt_coupled_ok", "belt_coupled_failed"};
 
 static bool name_is_reserved(const char *name) {
   for (size_t i = 0; i < sizeof reserved_names / sizeof reserved_names[0]; ++i)

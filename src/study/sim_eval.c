@@ -225,6 +225,8 @@ static occ_status design_run(const occ_sim_eval *e, const char *const *keys, con
   occ_run_options o = {e->pulse, e->settled, all ? NULL : select};
   occ_run_result r;
   st = occ_scenario_run_opts(&s, ext, 1, &o, &r, err);
+  out->belt_fitted = occ_restraint_run_belt(rr) != NULL;
+  out->restraint = occ_restraint_run_summary(rr);
   occ_restraint_run_free(rr);
   out->summary = r.summary;
   out->shared_pulse = r.shared_pulse;
@@ -359,6 +361,13 @@ int occ_sim_eval_fn(const occ_study_problem *problem, const double *x, occ_eval_
   occ_error err = {{0}};
   occ_status st =
       design_run(e, keys, x, problem->n_vars, false, extra, nx, needs_channels(problem), &o, &err);
+  if (o.belt_fitted) { /* the belt solver's counts, to the database's belt_* columns */
+    out->has_belt_solver = true;
+    out->belt_active_limit = o.restraint.belt_active_limit;
+    out->belt_unconverged = o.restraint.belt_unconverged;
+    out->belt_coupled_ok = o.restraint.belt_coupled_ok;
+    out->belt_coupled_failed = o.restraint.belt_coupled_failed;
+  }
   if (st == OCC_ERR_DIVERGED) {
     out->status = OCC_EVAL_DIVERGED;
     snprintf(out->message, sizeof out->message, "diverged at t = %.6g s", o.summary.diverged_time_s);

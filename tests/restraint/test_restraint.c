@@ -38,7 +38,15 @@ static void keys_and_apply(void **state) {
   bs.peak_shoulder = 3500;
   bs.peak_payout = 0.1;
   bs.retractor.pt_pull_in = 0.05;
+  bs.active_limit = 1, bs.unconverged = 2, bs.coupled_ok = 30, bs.coupled_failed = 4;
   occ_restraint_summary s = occ_restraint_summarize(&bs, NULL);
+  /* the belt solver's counts, as the state has them */
+  assert_int_equal(s.belt_active_limit, 1);
+  assert_int_equal(s.belt_unconverged, 2);
+  assert_int_equal(s.belt_coupled_ok, 30);
+  assert_int_equal(s.belt_coupled_failed, 4);
+  occ_restraint_summary none = occ_restraint_summarize(NULL, NULL);
+  assert_int_equal(none.belt_coupled_ok, 0);
   assert_close(s.belt_payout_mm, 100.0, 1e-12);
   assert_close(s.pretensioner_pull_in_mm, 50.0, 1e-12);
   assert_true(s.airbag_pressure_kPa == 0.0);

@@ -68,6 +68,21 @@ static void finite_quantities(void **state) {
   assert_true(occ_sim_quantity(&o, "femur_kN", &v));
   assert_close(v, o.injury.criteria.value[OCC_CRIT_FEMUR_KN], 1e-15);
   assert_true(o.channels.nrows > 10);
+  /* the belt solver's counts: in the outcome's restraint summary and in the evaluation's
+   * result (the database's belt_* columns), the same run's */
+  assert_true(o.belt_fitted);
+  assert_true(o.restraint.belt_coupled_ok > 0);
+  assert_int_equal(o.restraint.belt_active_limit, 0);
+  assert_true(o.restraint.belt_coupled_ok + o.restraint.belt_coupled_failed >= o.summary.steps);
+  {
+    occ_eval_result r;
+    memset(&r, 0, sizeof r);
+    assert_int_equal(occ_sim_eval_fn(&p, &xs[1], &r, &e), 0);
+    assert_true(r.has_belt_solver);
+    assert_int_equal(r.belt_coupled_ok, o.restraint.belt_coupled_ok);
+    assert_int_equal(r.belt_coupled_failed, o.restraint.belt_coupled_failed);
+    assert_int_equal(r.belt_unconverged, o.restraint.belt_unconverged);
+  }
   assert_false(occ_sim_quantity(&o, "no_such_quantity", &v));
   occ_sim_outcome_free(&o);
   occ_sim_eval_free(&e);

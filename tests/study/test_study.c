@@ -273,6 +273,13 @@ static int flaky_eval(const occ_study_problem *p, const double *x, occ_eval_resu
     snprintf(out->message, sizeof out->message, "diverged at t = 0.1 s");
     return 1;
   }
+  if (x[1] > 0) { /* a "simulation" with a belt: its solver's counts, for the database */
+    out->has_belt_solver = true;
+    out->belt_active_limit = (long)(10 * x[1]);
+    out->belt_unconverged = 1;
+    out->belt_coupled_ok = 1000 + (long)(100 * x[2]);
+    out->belt_coupled_failed = 2;
+  }
   return occ_study_test_eval(p, x, out, &f->test);
 }
 
@@ -327,6 +334,14 @@ static void assert_same_records(const occ_study_problem *p, const occ_study_outc
     assert_int_equal(r->method, s->method);
     assert_int_equal(r->generation, s->generation);
     assert_int_equal(r->round, s->round);
+    /* the belt solver's counts (the database's belt_* columns, NULL without) */
+    assert_int_equal(r->result.has_belt_solver, s->result.has_belt_solver);
+    if (r->result.has_belt_solver) {
+      assert_int_equal(r->result.belt_active_limit, s->result.belt_active_limit);
+      assert_int_equal(r->result.belt_unconverged, s->result.belt_unconverged);
+      assert_int_equal(r->result.belt_coupled_ok, s->result.belt_coupled_ok);
+      assert_int_equal(r->result.belt_coupled_failed, s->result.belt_coupled_failed);
+    }
   }
 }
 

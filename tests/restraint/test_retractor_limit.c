@@ -1,0 +1,81 @@
+/* The retractor's balance at the load limit (retractor.c occ_retractor_solve_coupled): while
+ * the limiter paid out in the last step the balance at the limit is tried first; it is the
+ * step's answer only when the pawl it needs lies beyond the one held, and a balance proven but
+ * not taken is reported as unused (the belt's coupled_ok counts only the balances used).
+ * Known answers from a linear belt, T(x) = K (X - x), and the film spool x = lock + c T:
+ * the locked balance is x = (lock + c K X) / (1 + c K), the balance at the limit
+ * x = X - F_limit / K with the pawl at x - c F_limit. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "occusim/retractor.h"
+#include "test_util.h"
+
+#include <math.h>
+
+typedef struct linear_belt {
+  double K, X; /* N/m, m */
+  int calls;   /* coupled solves asked for */
+} linear_belt;
+
+static double tension(double x, void *v, double *dTdx) {
+  linear_belt *b = v;
+  if (dTdx) *dTdx = -b->K;
+  return b->K * (b->X - x);
+}
+
+/* the exact coupled answer of the linear belt (always proven) */
+static bool coupled(void *v, bool locked, double target, double lock_pos, double compliance,
+                    double x_guess, double *x) {
+  (void)x_guess;
+  linear_belt *b = v;
+  b->calls++;
+  *x = locked ? (lock_pos + compliance * b->K * b->X) / (1.0 + compliance * b->K)
+              : b->X - target / b->K;
+  return true;
+}
+
+static void solve(double X, double *x, double *lock, int *unused, int *calls) {
+  occ_retractor_params p = occ_retractor_params_default();
+  p.pretensioner = false;
+  p.motor = false;
+  occ_retractor_state s;
+  occ_retractor_init(&p, &s, 0.0);
+  s.locked = true;
+  s.t_sensed = s.t_lock = 0.0;
+  s.lock_pos = 0.0;
+  s.spool_out = 0.02;
+  s.tension = p.load_limit; /* the limiter paid out in the last step */
+  linear_belt b = {1e5, X, 0};
+  *x = occ_retractor_solve_coupled(&p, &s, 0.1, 1e-4, tension, coupled, &b, lock, unused);
+  *calls = b.calls;
+}
+
+static void balance_at_the_limit_taken_or_dropped(void **state) {
+  (void)state;
+  const double K = 1e5, c = 1.0 / 150e3, F = 3000.0; /* the defaults' film stiffness, limit */
+  double x, lock;
+  int unused = -1, calls = 0;
+  /* X = 0.06 m: the locked balance would carry K (X - x_l) = 3600 N > F, so the limiter pays
+   * out: x = X - F / K = 0.03 m, pawl at 0.03 - c F = 0.01 m, beyond the held 0 */
+  solve(0.06, &x, &lock, &unused, &calls);
+  assert_close(x, 0.06 - F / K, 1e-15);
+  assert_close(lock, 0.06 - F / K - c * F, 1e-15);
+  assert_int_equal(unused, 0);
+  assert_int_equal(calls, 1);
+  /* X = 0.04 m: the locked balance carries 2400 N < F; the balance at the limit (x = 0.01 m)
+   * would need the pawl at -0.01 m, behind the held one: dropped (proven, unused), and the
+   * locked balance is the answer with the pawl where it was */
+  solve(0.04, &x, &lock, &unused, &calls);
+  assert_close(x, (c * K * 0.04) / (1.0 + c * K), 1e-15);
+  assert_true(lock == 0.0);
+  assert_int_equal(unused, 1);
+  assert_int_equal(calls, 2);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(balance_at_the_limit_taken_or_dropped)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
