@@ -621,6 +621,7 @@ static void chain_init(chain *c, const occ_belt_params *p, const occ_belt_state 
   memset(c->f, 0, sizeof c->f);
   memset(c->mode, 0, sizeof c->mode);
   memset(c->memo_r, 0, sizeof c->memo_r); /* no tension evaluated yet */
+  c->jD[0] = 0.0; /* read by chain_tension even for a one-segment chain (none pass the check) */
   c->tol = p->tension_tol > 0 ? p->tension_tol : 1e-6;
   c->iterations = 0;
   c->worst = 0.0;

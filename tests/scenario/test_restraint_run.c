@@ -285,6 +285,64 @@ static void lap_anchorages_follow_the_interior(void **state) {
   occ_restraint_run_free(rr);
 }
 
+/* a run recording a channel selection (as a study's runs do) computes the restraint channels it
+ * records, bit for bit those of a run recording every channel, and keeps the energy
+ * bookkeeping only when asked (occ_restraint_run_set_energy): then bit for bit the same */
+static void run_selected(const occ_scenario *sc, const char *const *select, bool energy,
+                         occ_run_result *r, occ_restraint_energy *en, double *lean) {
+  occ_restraint_run *rr = NULL;
+  occ_error err = {{0}};
+  assert_int_equal(occ_restraint_run_create(sc, &rr, &err), OCC_OK);
+  occ_restraint_run_set_energy(rr, energy);
+  occ_run_extension *ext[1] = {occ_restraint_run_extension(rr)};
+  occ_run_options o = {NULL, NULL, select};
+  occ_status st = occ_scenario_run_opts(sc, ext, 1, &o, r, &err);
+  if (st != OCC_OK) print_error("%s\n", err.message);
+  assert_int_equal(st, OCC_OK);
+  *en = occ_restraint_run_energy(rr);
+  *lean = occ_restraint_run_torso_lean_deg(rr);
+  occ_restraint_run_free(rr);
+}
+
+static void assert_same_column(const occ_run_result *a, const occ_run_result *b, const char *name) {
+  int ca = occ_table_find(&a->channels, name), cb = occ_table_find(&b->channels, name);
+  assert_true(ca > 0 && cb > 0);
+  assert_int_equal(a->channels.nrows, b->channels.nrows);
+  assert_memory_equal(occ_table_column(&a->channels, (size_t)ca),
+                      occ_table_column(&b->channels, (size_t)cb),
+                      a->channels.nrows * sizeof(double));
+}
+
+static void selection_computes_what_it_records(void **state) {
+  (void)state;
+  occ_scenario sc;
+  short_scenario(&sc);
+  set(&sc, "simulation.duration_ms", "30");
+  occ_run_result all, torso, lap;
+  occ_restraint_energy e_all, e_torso, e_lap;
+  double lean_all, lean_torso, lean_lap;
+  run_selected(&sc, NULL, false, &all, &e_all, &lean_all);
+  const char *const torso_sel[] = {"belt_shoulder_N", "torso_pullback_deg", "torso_pullback_dps",
+                                   NULL};
+  run_selected(&sc, torso_sel, false, &torso, &e_torso, &lean_torso);
+  const char *const lap_sel[] = {"belt_lap_N", "torso_belt_moment_Nm", NULL};
+  run_selected(&sc, lap_sel, true, &lap, &e_lap, &lean_lap);
+  for (int k = 0; torso_sel[k]; ++k) assert_same_column(&all, &torso, torso_sel[k]);
+  for (int k = 0; lap_sel[k]; ++k) assert_same_column(&all, &lap, lap_sel[k]);
+  assert_int_equal(occ_table_find(&torso.channels, "belt_lap_N"), -1); /* not recorded */
+  /* the torso line's start is always taken */
+  assert_true(lean_torso == lean_all && lean_lap == lean_all && lean_all != 0.0);
+  /* the energy: kept when every channel is recorded or when asked, else none */
+  assert_true(e_all.kinetic_change != 0.0 && e_all.belt != 0.0);
+  assert_memory_equal(&e_lap, &e_all, sizeof e_all);
+  occ_restraint_energy zero;
+  memset(&zero, 0, sizeof zero);
+  assert_memory_equal(&e_torso, &zero, sizeof zero);
+  occ_run_result_free(&all);
+  occ_run_result_free(&torso);
+  occ_run_result_free(&lap);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(load_limiter_holds_its_level),
@@ -296,6 +354,7 @@ int main(void) {
       cmocka_unit_test(pretensioner_timing_direction),
       cmocka_unit_test(vent_direction),
       cmocka_unit_test(lap_anchorages_follow_the_interior),
+      cmocka_unit_test(selection_computes_what_it_records),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
