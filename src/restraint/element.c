@@ -9,7 +9,9 @@
 /* the belt's input at the engine's current state */
 static void belt_input(const occ_belt_element *e, const occ_mbd_model *m, const occ_mbd_state *s,
                        occ_belt_input *in) {
-  memset(in, 0, sizeof *in);
+  /* the body points' entries are all set below; the vehicle points' are not read
+   * (occ_belt_input), so the 0.6 kB struct is not cleared as a whole */
+  in->a_vehicle = 0.0;
   in->t = occ_mbd_time(s);
   in->dt = e->positioned ? fmax(0.0, in->t - e->t_committed) : 0.0;
   /* the vehicle's acceleration is read only by the retractor's vehicle-sensitive sensor,
@@ -31,6 +33,7 @@ static void belt_input(const occ_belt_element *e, const occ_mbd_model *m, const 
     in->pos[j][1] = q->local[1];
     in->pos[j][2] = x[1];
     in->vel[j][0] = v[0];
+    in->vel[j][1] = 0.0; /* the planar occupant has no lateral motion */
     in->vel[j][2] = v[1];
   }
 }
