@@ -9,12 +9,20 @@
 /* the belt's input at the engine's current state */
 static void belt_input(const occ_belt_element *e, const occ_mbd_model *m, const occ_mbd_state *s,
                        occ_belt_input *in) {
-  memset(in, 0, sizeof *in);
+  /* the body points' entries are all set below; the vehicle points' are not read
+   * (occ_belt_input), so the 0.6 kB struct is not cleared as a whole */
+  in->a_vehicle = 0.0;
   in->t = occ_mbd_time(s);
   in->dt = e->positioned ? fmax(0.0, in->t - e->t_committed) : 0.0;
-  double a[2];
-  occ_mbd_vehicle_acc(m, s, in->t, a);
-  in->a_vehicle = a[0];
+  /* the vehicle's acceleration is read only by the retractor's vehicle-sensitive sensor,
+   * which looks at it while the spool is free and has not yet sensed (occ_retractor_sense);
+   * after that (nearly the whole event) it stays 0 here and the look-up is saved */
+  const occ_retractor_state *rs = &e->committed.retractor;
+  if (e->p->has_retractor && e->positioned && !rs->locked && rs->t_sensed < 0) {
+    double a[2];
+    occ_mbd_vehicle_acc(m, s, in->t, a);
+    in->a_vehicle = a[0];
+  }
   for (size_t j = 0; j < e->p->npoints; ++j) {
     const occ_belt_point *q = &e->p->point[j];
     if (q->kind != OCC_BELT_BODY) continue;
@@ -25,6 +33,7 @@ static void belt_input(const occ_belt_element *e, const occ_mbd_model *m, const 
     in->pos[j][1] = q->local[1];
     in->pos[j][2] = x[1];
     in->vel[j][0] = v[0];
+    in->vel[j][1] = 0.0; /* the planar occupant has no lateral motion */
     in->vel[j][2] = v[1];
   }
 }
