@@ -32,6 +32,7 @@
 #include "occusim/bracing.h"
 #include "occusim/model_build.h"
 #include "occusim/restraint_run.h"
+#include "diag_util.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -116,18 +117,8 @@ int main(int argc, char **argv) {
   }
   occ_scenario sc;
   occ_error err = {{0}};
-  const char *sets[64];
-  size_t nsets = 0;
-  for (int i = 2; i < argc && nsets < 64; ++i) sets[nsets++] = argv[i];
-  if (occ_scenario_load(strcmp(argv[1], "-") == 0 ? NULL : argv[1], sets, nsets, &sc, &err) != OCC_OK) {
-    fprintf(stderr, "diag_chest: %s\n", err.message);
-    return 2;
-  }
   occ_restraint_run *rr = NULL;
-  if (occ_restraint_run_create(&sc, &rr, &err) != OCC_OK) {
-    fprintf(stderr, "diag_chest: %s\n", err.message);
-    return 2;
-  }
+  if (diag_open("diag_chest", argc, argv, &sc, &rr) != 0) return 2;
   static double channels[1024];
   watcher w;
   memset(&w, 0, sizeof w);

@@ -2,7 +2,7 @@
  * measures no time and scripts/bench.sh does not run it). For one scenario it prints, at every
  * output step of the event, what loads the head and the upper neck:
  *
- *   diag_head_neck SCENARIO.yaml [KEY=VALUE ...] > head_neck.csv
+ *   diag_head_neck SCENARIO.yaml|- [KEY=VALUE ...] > head_neck.csv
  *
  * Columns (SI; vehicle frame of the engine: x forward, z down; angles about +y):
  *   t_s                 time since the start of the event
@@ -28,6 +28,7 @@
 #include "occusim/airbag.h"
 #include "occusim/model_build.h"
 #include "occusim/restraint_run.h"
+#include "diag_util.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -102,23 +103,13 @@ static void sample(occ_run_extension *e, const occ_model *m, const occ_mbd_state
 
 int main(int argc, char **argv) {
   if (argc < 2 || strcmp(argv[1], "--help") == 0) {
-    fprintf(stderr, "usage: diag_head_neck SCENARIO.yaml [KEY=VALUE ...] > head_neck.csv\n");
+    fprintf(stderr, "usage: diag_head_neck SCENARIO.yaml|- [KEY=VALUE ...] > head_neck.csv\n");
     return argc < 2 ? 2 : 0;
   }
   occ_scenario sc;
   occ_error err = {{0}};
-  const char *sets[64];
-  size_t nsets = 0;
-  for (int i = 2; i < argc && nsets < 64; ++i) sets[nsets++] = argv[i];
-  if (occ_scenario_load(argv[1], sets, nsets, &sc, &err) != OCC_OK) {
-    fprintf(stderr, "diag_head_neck: %s\n", err.message);
-    return 2;
-  }
   occ_restraint_run *rr = NULL;
-  if (occ_restraint_run_create(&sc, &rr, &err) != OCC_OK) {
-    fprintf(stderr, "diag_head_neck: %s\n", err.message);
-    return 2;
-  }
+  if (diag_open("diag_head_neck", argc, argv, &sc, &rr) != 0) return 2;
   static double channels[1024];
   watcher w;
   memset(&w, 0, sizeof w);

@@ -332,6 +332,19 @@ void occ_mbd_aba(const occ_mbd_model *m, occ_mbd_state *s, const double *tau, do
   aba(m, s, tau, qdd, NULL, 0.0);
 }
 
+/* the implicit part F of a linearized load along f at the step's accelerations:
+ * F = -h k u - (h c + h^2 k) du, with u = f . v_b and du = f . (a_b - a_bias), u stored when u_out is not NULL (the rank-one
+ * term of occ_mbd_loads_add_implicit; docs/mechanics.md, the linearly implicit step) */
+static double implicit_force(const occ_mbd_state *s, const occ_mbd_linearization *e, double h,
+                             double *u_out) {
+  const struct occ_mbd_state_internal *in = s->internal;
+  int b = e->body;
+  double u = occ_sp_dot(e->f, s->cvel + 3 * b), du = 0.0;
+  for (int r = 0; r < 3; ++r) du += e->f[r] * (s->cacc[3 * b + r] - in->abias[3 * b + r]);
+  if (u_out) *u_out = u;
+  return -h * e->stiffness * u - (h * e->damping + h * h * e->stiffness) * du;
+}
+
 void occ_mbd_implicit_rates(const occ_mbd_model *m, occ_mbd_state *s, double h,
                             const double *ydot0, double *ydot) {
   struct occ_mbd_state_internal *in = s->internal;
@@ -351,10 +364,8 @@ void occ_mbd_implicit_rates(const occ_mbd_model *m, occ_mbd_state *s, double h,
   ydot[in->ny - 1] += dp;
   for (int k = 0; k < in->nimpl; ++k) {
     const occ_mbd_linearization *e = in->impl + k;
-    int b = e->body;
-    double u = occ_sp_dot(e->f, s->cvel + 3 * b), du = 0.0;
-    for (int r = 0; r < 3; ++r) du += e->f[r] * (s->cacc[3 * b + r] - in->abias[3 * b + r]);
-    double F = -h * e->stiffness * u - (h * e->damping + h * h * e->stiffness) * du;
+    double u;
+    double F = implicit_force(s, e, h, &u);
     if (e->element >= 0) ydot[2 * nv + in->naux + e->element] += F * u;
   }
 }
@@ -435,11 +446,8 @@ void occ_mbd_reactions(const occ_mbd_model *m, occ_mbd_state *s, const unsigned 
   double h = in->opt.dt;
   for (int k = 0; k < in->nimpl; ++k) {
     const occ_mbd_linearization *e = in->impl + k;
-    int b = e->body;
-    double u = occ_sp_dot(e->f, s->cvel + 3 * b), du = 0.0;
-    for (int r = 0; r < 3; ++r) du += e->f[r] * (s->cacc[3 * b + r] - in->abias[3 * b + r]);
-    double F = -h * e->stiffness * u - (h * e->damping + h * h * e->stiffness) * du;
-    for (int a = b; a >= 0; a = m->body_parent[a])
+    double F = implicit_force(s, e, h, NULL);
+    for (int a = e->body; a >= 0; a = m->body_parent[a])
       if (!react || react[a])
         for (int r = 0; r < 3; ++r) s->cfrc_joint[3 * a + r] -= F * e->f[r];
   }

@@ -1,0 +1,29 @@
+/* What the diagnostics of bench/diag_*.c share: the scenario named on the command line (or the
+ * embedded default for "-") with its KEY=VALUE overrides, and the restraint run on it. */
+#ifndef OCCUSIM_DIAG_UTIL_H
+#define OCCUSIM_DIAG_UTIL_H
+
+#include "occusim/restraint_run.h"
+#include "occusim/scenario.h"
+
+#include <stdio.h>
+#include <string.h>
+
+/* loads argv[1] (or the default for "-") with argv[2..] as overrides into sc and creates the
+ * restraint run; 0, or 2 with one line on stderr naming the tool */
+static inline int diag_open(const char *tool, int argc, char **argv, occ_scenario *sc,
+                            occ_restraint_run **rr) {
+  occ_error err = {{0}};
+  const char *sets[64];
+  size_t nsets = 0;
+  for (int i = 2; i < argc && nsets < 64; ++i) sets[nsets++] = argv[i];
+  const char *path = strcmp(argv[1], "-") == 0 ? NULL : argv[1];
+  if (occ_scenario_load(path, sets, nsets, sc, &err) != OCC_OK ||
+      occ_restraint_run_create(sc, rr, &err) != OCC_OK) {
+    fprintf(stderr, "%s: %s\n", tool, err.message);
+    return 2;
+  }
+  return 0;
+}
+
+#endif
