@@ -450,6 +450,25 @@ static occ_status run_all(const occ_scenario *sc, occ_run_extension *const *ext,
   return st;
 }
 
+/* rows per integrator step: dt / output when the step is a whole multiple (2 or more) of the
+ * sampling interval, else 1 (each sample ends a step, as the integrator shortens the last) */
+static size_t output_stride(double dt_ms, double output_ms) {
+  double ratio = dt_ms / output_ms;
+  double whole = floor(ratio + 0.5);
+  return whole >= 2 && fabs(ratio - whole) < 1e-9 * whole ? (size_t)whole : 1;
+}
+
+/* the rows strictly between rows a and b (both computed at steps), linear in time: a sampled
+ * channel of a step longer than the interval holds no content above the step's Nyquist
+ * frequency, and the line between the steps' values is what the step knows of it */
+static void interpolate_rows(double *col_t, double **col, size_t ncols, size_t a, size_t b) {
+  for (size_t k = a + 1; k < b; ++k) {
+    double w = (double)(k - a) / (double)(b - a);
+    col_t[k] = col_t[a] + w * (col_t[b] - col_t[a]);
+    for (size_t j = 0; j < ncols; ++j) col[j][k] = col[j][a] + w * (col[j][b] - col[j][a]);
+  }
+}
+
 /* every entry point runs through here, so the muscles, grip and pedal (issue 5) join the
  * caller's extensions (belt and airbag: issue 4) whenever the scenario switches them on */
 occ_status occ_scenario_run_ext(const occ_scenario *sc, occ_run_extension *const *ext, size_t next,
@@ -674,8 +693,14 @@ static occ_status run_with(const occ_scenario *sc, occ_run_extension *const *ext
         ext[i]->want = want + c;
         c += ext[i]->nchannels;
       }
+  /* a step longer than the sampling interval (a whole multiple of it) is not shortened to
+   * the samples: the rows between two steps are filled by linear interpolation of the
+   * steps' rows (interpolate_rows), so a 0.2 ms step still records at 10 kHz */
+  size_t stride = output_stride(sc->dt_ms, sc->output_ms);
+  size_t k_step = 0; /* the last row computed at a step */
   for (size_t k = 0; k < nrows; ++k) {
     double tk = (double)k * dt_out;
+    if (k % stride != 0 && k != nrows - 1) continue;
     if (k > 0) {
       st = occ_mbd_integrate(m->mbd, state, tk, err);
       if (st != OCC_OK) break;
@@ -697,6 +722,8 @@ static occ_status run_with(const occ_scenario *sc, occ_run_extension *const *ext
       }
     col_t[k] = state->time;
     for (size_t j = 0; j < nkept; ++j) col[j][k] = vals[kept[j]];
+    if (k > k_step + 1) interpolate_rows(col_t, col, nkept, k_step, k);
+    k_step = k;
     rows = k + 1;
   }
   r->summary.steps = state->nstep - steps0;

@@ -292,6 +292,44 @@ static void every_pulse_key_is_a_pulse_field(void **state) {
   assert_false(occ_scenario_key_changes_pulse("simulation.output_ms"));
 }
 
+/* a step twice the sampling interval records at the interval: the rows at the steps are the
+ * bits of the run sampled at the step, the rows between them the midpoints of their
+ * neighbours (linear interpolation); a step that is no whole multiple of the interval is
+ * shortened to the samples, the run of a step equal to the interval bit for bit */
+static void rows_between_steps_are_interpolated(void **state) {
+  (void)state;
+  occ_scenario coarse, fine, odd, ref;
+  restrained(&coarse);
+  set(&coarse, "simulation.dt_ms", "0.2");
+  set(&coarse, "simulation.output_ms", "0.2");
+  fine = coarse;
+  set(&fine, "simulation.output_ms", "0.1");
+  occ_run_result a, b;
+  assert_int_equal(run(&coarse, NULL, &a), OCC_OK);
+  assert_int_equal(run(&fine, NULL, &b), OCC_OK);
+  assert_int_equal(b.channels.nrows, 2 * a.channels.nrows - 1);
+  assert_int_equal(a.summary.steps, b.summary.steps);
+  for (size_t c = 0; c < a.channels.ncols; ++c) {
+    const double *x = occ_table_column(&a.channels, c), *y = occ_table_column(&b.channels, c);
+    for (size_t k = 0; k < a.channels.nrows; ++k) assert_true(same_bits(x[k], y[2 * k]));
+    for (size_t k = 0; k + 1 < a.channels.nrows; ++k) {
+      double mid = 0.5 * (x[k] + x[k + 1]);
+      assert_true(fabs(y[2 * k + 1] - mid) <= 1e-12 * (fabs(x[k]) + fabs(x[k + 1])) + 1e-300);
+    }
+  }
+  restrained(&odd);
+  set(&odd, "simulation.dt_ms", "0.15");
+  restrained(&ref);
+  occ_run_result c, d;
+  assert_int_equal(run(&odd, NULL, &c), OCC_OK);
+  assert_int_equal(run(&ref, NULL, &d), OCC_OK);
+  columns_in(&c.channels, &d.channels);
+  occ_run_result_free(&a);
+  occ_run_result_free(&b);
+  occ_run_result_free(&c);
+  occ_run_result_free(&d);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(selection_keeps_columns_and_summary),
@@ -300,6 +338,7 @@ int main(void) {
       cmocka_unit_test(unfit_parts_are_not_used),
       cmocka_unit_test(event_keys_are_the_ones_settling_ignores),
       cmocka_unit_test(every_pulse_key_is_a_pulse_field),
+      cmocka_unit_test(rows_between_steps_are_interpolated),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
