@@ -8,7 +8,10 @@
  * included) and of the event alone (the whole run minus a run of the same settling with a
  * 0.1 ms event), the event's process CPU time (on a shared machine the honest measure of one
  * core's work), the steps, and the peaks (to see that the runs are the real ones); then one
- * JSON object per measurement (bench/README.md). */
+ * JSON object per measurement (bench/README.md). Each population is run twice: with the
+ * default step (explicit, 0.1 ms) and with the opt-in linearly implicit 0.2 ms step
+ * (simulation.integrator implicit; docs/occupant.md, "Step convergence"), both recording at
+ * 10 kHz. */
 #include "occusim/restraint_run.h"
 
 #include "bench_util.h"
@@ -18,13 +21,20 @@
 #include <string.h>
 #include <time.h>
 
-static int one(const char *pop, const char *duration, const char *settle, double *wall,
-               double *cpu, occ_run_summary *sum, occ_restraint_summary *rs) {
+/* the step of a measurement: the scenario's integrator and step, and the name's suffix */
+typedef struct {
+  const char *integrator, *dt_ms, *suffix, *note;
+} step_choice;
+
+static int one(const char *pop, const step_choice *step, const char *duration, const char *settle,
+               double *wall, double *cpu, occ_run_summary *sum, occ_restraint_summary *rs) {
   occ_scenario sc;
   occ_scenario_default(&sc);
   occ_error err = {{0}};
   const char *keys[][2] = {{"occupant.population", pop}, {"pulse.delta_v_kmh", "57"},
-                           {"simulation.duration_ms", duration}, {"simulation.settle_ms", settle}};
+                           {"simulation.duration_ms", duration}, {"simulation.settle_ms", settle},
+                           {"simulation.integrator", step->integrator},
+                           {"simulation.dt_ms", step->dt_ms}};
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; ++i)
     if (occ_scenario_set(&sc, keys[i][0], keys[i][1], "bench", &err) != OCC_OK) {
       fprintf(stderr, "bench_run: %s\n", err.message);
@@ -52,15 +62,19 @@ int main(int argc, char **argv) {
   const char *settle = argc > 2 ? argv[2] : "600";
   if (repeats < 1 || repeats > 100) repeats = 3;
   const char *pops[] = {"p5f", "p50m", "p95m"};
-  for (int p = 0; p < 3; ++p) {
+  const step_choice steps[] = {{"euler", "0.1", "", "default step"},
+                               {"implicit", "0.2", "_implicit_0_2ms", "implicit 0.2 ms step"}};
+  for (int q = 0; q < 6; ++q) {
+    int p = q % 3;
+    const step_choice *step = steps + q / 3;
     double full[100], base[100], cfull[100], cbase[100], cev[100];
     occ_run_summary s;
     occ_restraint_summary rs;
     for (int k = 0; k < repeats; ++k) {
       occ_run_summary s0;
       occ_restraint_summary r0;
-      if (one(pops[p], "300", settle, &full[k], &cfull[k], &s, &rs) != 0) return 1;
-      if (one(pops[p], "0.1", settle, &base[k], &cbase[k], &s0, &r0) != 0) return 1;
+      if (one(pops[p], step, "300", settle, &full[k], &cfull[k], &s, &rs) != 0) return 1;
+      if (one(pops[p], step, "0.1", settle, &base[k], &cbase[k], &s0, &r0) != 0) return 1;
     }
     double best_event = 1e300;
     double ev[100];
@@ -72,18 +86,20 @@ int main(int argc, char **argv) {
     qsort(full, (size_t)repeats, sizeof *full, bench_compare_doubles);
     qsort(ev, (size_t)repeats, sizeof *ev, bench_compare_doubles);
     qsort(cev, (size_t)repeats, sizeof *cev, bench_compare_doubles);
-    printf("bench_run %-4s 300 ms event, all restraints: run best %.1f ms median %.1f ms; "
+    printf("bench_run %-4s %s, 300 ms event, all restraints: run best %.1f ms median %.1f ms; "
            "event alone best %.1f ms median %.1f ms, CPU best %.1f ms median %.1f ms; %ld steps; "
            "head %.0f mm chest %.1f mm shoulder belt %.0f N bag %.1f kPa\n",
-           pops[p], 1e3 * full[0], 1e3 * full[repeats / 2], 1e3 * best_event,
+           pops[p], step->note, 1e3 * full[0], 1e3 * full[repeats / 2], 1e3 * best_event,
            1e3 * ev[repeats / 2], 1e3 * cev[0], 1e3 * cev[repeats / 2], s.steps,
            s.head_excursion_mm, s.chest_deflection_mm, rs.shoulder_belt_force_N, rs.airbag_pressure_kPa);
-    printf("{\"name\": \"run_restrained_event_300ms_%s_cpu_best\", \"value\": %.6g, "
-           "\"unit\": \"ms\", \"note\": \"%s, belt, retractor and airbag, process CPU time, "
-           "best of %d\"}\n", pops[p], 1e3 * cev[0], pops[p], repeats);
-    printf("{\"name\": \"run_restrained_event_300ms_%s_cpu_median\", \"value\": %.6g, "
-           "\"unit\": \"ms\", \"note\": \"%s, belt, retractor and airbag, process CPU time, "
-           "median of %d\"}\n", pops[p], 1e3 * cev[repeats / 2], pops[p], repeats);
+    printf("{\"name\": \"run_restrained_event_300ms_%s%s_cpu_best\", \"value\": %.6g, "
+           "\"unit\": \"ms\", \"note\": \"%s, %s, belt, retractor and airbag, process CPU "
+           "time, best of %d\"}\n", pops[p], step->suffix, 1e3 * cev[0], pops[p], step->note,
+           repeats);
+    printf("{\"name\": \"run_restrained_event_300ms_%s%s_cpu_median\", \"value\": %.6g, "
+           "\"unit\": \"ms\", \"note\": \"%s, %s, belt, retractor and airbag, process CPU "
+           "time, median of %d\"}\n", pops[p], step->suffix, 1e3 * cev[repeats / 2], pops[p],
+           step->note, repeats);
   }
   return 0;
 }
