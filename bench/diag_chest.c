@@ -112,7 +112,7 @@ static void sample(occ_run_extension *e, const occ_model *m, const occ_mbd_state
 
 int main(int argc, char **argv) {
   if (argc < 2 || strcmp(argv[1], "--help") == 0) {
-    fprintf(stderr, "usage: diag_chest SCENARIO.yaml [KEY=VALUE ...] > chest.csv\n");
+    fprintf(stderr, "usage: diag_chest SCENARIO.yaml|- [KEY=VALUE ...] > chest.csv\n");
     return argc < 2 ? 2 : 0;
   }
   occ_scenario sc;
