@@ -1,9 +1,21 @@
 #!/usr/bin/env bash
 # Build occusim and pass its tests.
-#   scripts/test.sh             release build in build/, every test
+#   scripts/test.sh             optimized build with debug info (RelWithDebInfo) in build/, every test
 #   scripts/test.sh --sanitize  AddressSanitizer + UndefinedBehaviorSanitizer build in build-asan/
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+case "${1:-}" in
+-h | --help)
+  sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//'
+  exit 0
+  ;;
+"" | --sanitize) ;;
+*)
+  echo "scripts/test.sh: unknown option '$1' (--help lists them)" >&2
+  exit 2
+  ;;
+esac
 
 build=build
 flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
