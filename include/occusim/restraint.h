@@ -19,6 +19,11 @@ typedef struct occ_restraint_config {
   double pretensioner_stroke_mm; /* mm, restraint.pretensioner_stroke_mm (0: no pretensioner) */
   double airbag_fire_ms;         /* ms after the crash onset, restraint.airbag_fire_ms */
   double vent_cd;                /* -, restraint.vent_cd */
+  double airbag_bulge;           /* -, restraint.airbag_bulge: the share k of the bodies' intrusion
+                                  * the free fabric gives back to the bag (0: the fixed dome, the
+                                  * default; docs/restraints.md section 4, "The bulge") */
+  double airbag_bulge_max;       /* -, restraint.airbag_bulge_max: the depth scale at which the
+                                  * fabric is taut (used only with airbag_bulge > 0) */
 } occ_restraint_config;
 
 /* the seed's standard restraint: belt and airbag on, 3000 N, 120 mm; firing 10 ms

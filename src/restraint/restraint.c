@@ -13,6 +13,8 @@ static const char *const KEYS[] = {"restraint.belt",
                                    "restraint.pretensioner_stroke_mm",
                                    "restraint.airbag_fire_ms",
                                    "restraint.vent_cd",
+                                   "restraint.airbag_bulge",
+                                   "restraint.airbag_bulge_max",
                                    NULL};
 
 occ_restraint_config occ_restraint_config_default(void) {
@@ -24,6 +26,8 @@ occ_restraint_config occ_restraint_config_default(void) {
   c.pretensioner_fire_ms = 10.0;    /* model choice (the seed's optima: 7 relaxed, -1 braced) */
   c.airbag_fire_ms = 15.0;          /* model choice (the seed's optima: -3 relaxed, 2 braced) */
   c.vent_cd = 0.6;                  /* REFERENCE 11: a physical orifice 0.6-0.9 */
+  c.airbag_bulge = 0.0;             /* the fixed dome (session 5: the bulge frees no head) */
+  c.airbag_bulge_max = 2.0;         /* model choice, as measured in docs/restraints.md */
   return c;
 }
 
@@ -76,6 +80,10 @@ occ_status occ_restraint_set(occ_restraint_config *c, const char *key, const cha
     return parse_number(key, v, w, -1e4, 1e4, &c->airbag_fire_ms, err);
   if (strcmp(key, "restraint.vent_cd") == 0)
     return parse_number(key, v, w, 0.0, 1.0, &c->vent_cd, err);
+  if (strcmp(key, "restraint.airbag_bulge") == 0)
+    return parse_number(key, v, w, 0.0, 0.95, &c->airbag_bulge, err);
+  if (strcmp(key, "restraint.airbag_bulge_max") == 0)
+    return parse_number(key, v, w, 1.0, 5.0, &c->airbag_bulge_max, err);
   return occ_fail(err, OCC_ERR_PARSE, "%s: key '%s': not a restraint key", w, key);
 }
 
@@ -92,6 +100,10 @@ void occ_restraint_apply(const occ_restraint_config *c, double t_onset, occ_belt
   if (airbag) {
     airbag->fire_time = t_onset + c->airbag_fire_ms * 1e-3;
     airbag->vent_cd = c->vent_cd;
+    if (c->airbag_bulge > 0) { /* else the prepared fixed dome as it is */
+      airbag->bulge_recovery = c->airbag_bulge;
+      airbag->bulge_max = c->airbag_bulge_max;
+    }
   }
 }
 

@@ -17,7 +17,8 @@ static const char *const KEYS[] = {
     "pulse.braking_ms", "simulation.duration_ms", "simulation.dt_ms", "simulation.output_ms",
     "simulation.settle_ms", "simulation.integrator", "restraint.belt", "restraint.airbag",
     "restraint.load_limit_N", "restraint.pretensioner_fire_ms", "restraint.pretensioner_stroke_mm",
-    "restraint.airbag_fire_ms", "restraint.vent_cd", "restraint.motor_file",
+    "restraint.airbag_fire_ms", "restraint.vent_cd", "restraint.airbag_bulge",
+    "restraint.airbag_bulge_max", "restraint.motor_file",
     "occupant.lean_moment_Nm", "occupant.bracing", "occupant.activation_file",
     "muscles", "occupant.lean_deg", "occupant.lean_k_Nm_per_rad",
     "occupant.lean_k3_Nm_per_rad3", "occupant.lean_c_Nms_per_rad", NULL};

@@ -44,5 +44,7 @@ check "load limit in summary" grep -q '"load_limit_N":[[:space:]]*4500' "$work/r
 expect 0 'restraint.pretensioner_fire_ms' -- run --keys
 expect_one_line 2 -- run --out "$work/bad" --set restraint.vent_cd=2
 expect 2 "restraint.vent_cd" -- run --out "$work/bad" --set restraint.vent_cd=2
+expect 2 "restraint.airbag_bulge" -- run --out "$work/bad" --set restraint.airbag_bulge=1
+expect 2 "restraint.airbag_bulge_max" -- run --out "$work/bad" --set restraint.airbag_bulge_max=0.5
 expect 2 "restraint.load_limit_N" -- run --out "$work/bad" --set restraint.load_limit_N=lots
 finish

@@ -33,6 +33,16 @@ static void keys_and_apply(void **state) {
   assert_close(b.retractor.pt_fire_time, 0.199, 1e-12); /* relative to the onset */
   assert_close(b.retractor.pt_stroke, 0.120, 1e-12);
   assert_close(a.fire_time, 0.215, 1e-12);
+  /* the bulge: off by default (the prepared fixed dome untouched), on with its key */
+  occ_airbag_params dome = occ_airbag_params_default();
+  assert_true(a.bulge_recovery == dome.bulge_recovery && a.bulge_max == dome.bulge_max);
+  assert_int_equal(occ_restraint_set(&c, "restraint.airbag_bulge", "0.5", "--set", &err), OCC_OK);
+  assert_int_equal(occ_restraint_set(&c, "restraint.airbag_bulge", "1", "--set", &err),
+                   OCC_ERR_INVALID);
+  assert_int_equal(occ_restraint_set(&c, "restraint.airbag_bulge_max", "3", "--set", &err), OCC_OK);
+  occ_restraint_apply(&c, 0.2, NULL, &a);
+  assert_close(a.bulge_recovery, 0.5, 1e-15);
+  assert_close(a.bulge_max, 3.0, 1e-15);
   occ_belt_state bs;
   memset(&bs, 0, sizeof bs);
   bs.peak_shoulder = 3500;

@@ -234,7 +234,8 @@ static void event_keys_are_the_ones_settling_ignores(void **state) {
       {"restraint.belt", "off"},         {"restraint.airbag", "off"},
       {"restraint.load_limit_N", "3000"}, {"restraint.pretensioner_fire_ms", "7"},
       {"restraint.pretensioner_stroke_mm", "50"}, {"restraint.airbag_fire_ms", "12"},
-      {"restraint.vent_cd", "0.4"},      {"restraint.motor_file", "motor.csv"}};
+      {"restraint.vent_cd", "0.4"},      {"restraint.motor_file", "motor.csv"},
+      {"restraint.airbag_bulge", "0.5"}, {"restraint.airbag_bulge_max", "3"}};
   static const char *const before[][2] = {
       {"occupant.population", "p95m"},   {"occupant.stature_m", "1.8"},
       {"occupant.mass_kg", "80"},        {"occupant.age_years", "60"},
