@@ -22,7 +22,7 @@ typedef struct occ_model {
   int *sensor_index;        /* (desc.nsensors) engine sensor of each description sensor */
   int *sensor_output;       /* (desc.nsensors) which of its outputs (0, 1, 2), -1 resultant */
   /* what occ_model_channels reads of each description sensor, packed at the build (session
-   * 5; NULL in a model not made by occ_model_build: then read from the descriptions) */
+   * 5) */
   int *chan_adr;            /* (desc.nsensors) its output's first value in sensordata */
   double *chan_scale;       /* (desc.nsensors) its scale */
   unsigned char *chan_rel;  /* (desc.nsensors) 1: a position or coordinate (origin subtracted) */

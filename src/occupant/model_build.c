@@ -321,8 +321,8 @@ struct occ_contact_work {
   occ_surface *surf;        /* (desc.nsurfaces) drawing frame */
   occ_contact_geom *geom;   /* (desc.ncontacts) */
   /* the forces of the last commit, with what they depend on besides the poses: the
-   * velocities (cvel, of the same kinematics epoch) and the histories the commit left. Given those, the evaluation that
-   * follows the commit gets the very same forces (docs/mechanics.md, "Speed of the full
+   * velocities (cvel, of the same kinematics epoch) and the histories the commit left. Given
+   * those, the evaluation that follows the commit gets the very same forces (docs/mechanics.md, "Speed of the full
    * occupant"), so it only adds them as loads */
   unsigned long fepoch;        /* the kinematics epoch of the commit (its cvel too) */
   occ_contact_history *hkey;   /* (desc.ncontacts) the histories after the commit */
@@ -401,9 +401,9 @@ static struct occ_contact_work *work_create(const occ_model *m) {
   w->lim2 = calloc(ne + 1, sizeof *w->lim2);
   w->ncand = calloc(ne + 1, sizeof *w->ncand);
   w->touch = calloc(nc + 1, sizeof *w->touch);
-  if (!w->pose || !w->ebody || !w->elocal || !w->pair_surf || !w->bsurf || !w->cs || !w->surf || !w->geom || !w->hkey ||
-      !w->force || !w->pair_start || !w->pair_list || !w->cand || !w->c0 || !w->lim2 ||
-      !w->ncand || !w->touch) {
+  if (!w->pose || !w->ebody || !w->elocal || !w->pair_surf || !w->bsurf || !w->cs || !w->surf ||
+      !w->geom || !w->hkey || !w->force || !w->pair_start || !w->pair_list || !w->cand ||
+      !w->c0 || !w->lim2 || !w->ncand || !w->touch) {
     work_free(w);
     return NULL;
   }
@@ -629,11 +629,11 @@ static int contact_commit(occ_mbd_force *base, const occ_mbd_model *mm, const oc
     e->work->touch[e->work->ntouch++] = k;
     occ_contact_force f;
     pair_force(e->model, s, k, g, &e->history[k], NULL, &f);
-    e->history[k].depth_max = g->touching ? f.depth_max : 0.0;
-    e->history[k].behind = g->touching && f.behind;
+    e->history[k].depth_max = f.depth_max;
+    e->history[k].behind = f.behind;
     e->history[k].from_face = f.from_face;
     e->force[k] = f.normal;
-    e->depth[k] = g->touching ? g->depth : 0.0;
+    e->depth[k] = g->depth;
     e->work->force[k] = f;
     e->work->hkey[k] = e->history[k];
   }
@@ -679,29 +679,16 @@ void occ_contact_element_free(occ_contact_element *e) {
 
 void occ_model_channels(const occ_model *m, const occ_mbd_state *s, const double *origin,
                         double *values) {
+  /* the per-sensor data packed by occ_model_build (every occ_model is built there) */
   const size_t ns = m->desc.nsensors;
-  const int *outk = m->sensor_output;
-  if (m->chan_adr) {
-    /* the loop below with the packed per-sensor data (the same operations) */
-    const int *adr = m->chan_adr;
-    const double *scale = m->chan_scale, *sd = s->sensordata;
-    const unsigned char *rel = m->chan_rel;
-    for (size_t i = 0; i < ns; ++i) {
-      const double *o = sd + adr[i];
-      int k = outk[i];
-      double v = k < 0 ? hypot(o[0], o[1]) : o[k];
-      values[i] = scale[i] * v;
-      if (origin && rel[i]) values[i] -= origin[i];
-    }
-    return;
-  }
+  const int *outk = m->sensor_output, *adr = m->chan_adr;
+  const double *scale = m->chan_scale, *sd = s->sensordata;
+  const unsigned char *rel = m->chan_rel;
   for (size_t i = 0; i < ns; ++i) {
-    int adr = m->mbd->sensor_adr[m->sensor_index[i]];
-    const double *o = s->sensordata + adr;
+    const double *o = sd + adr[i];
     int k = outk[i];
     double v = k < 0 ? hypot(o[0], o[1]) : o[k];
-    values[i] = m->desc.sensors[i].scale * v;
-    occ_sensor_type t = m->desc.sensors[i].type;
-    if (origin && (t == OCC_SENSOR_POSITION || t == OCC_SENSOR_COORDINATE)) values[i] -= origin[i];
+    values[i] = scale[i] * v;
+    if (origin && rel[i]) values[i] -= origin[i];
   }
 }
