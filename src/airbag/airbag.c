@@ -13,6 +13,8 @@
 #include "occusim/datapath.h"
 #include "occusim/table.h"
 
+#include "../core/minmax.h"
+
 #include <gsl/gsl_interp.h>
 #include <math.h>
 #include <string.h>
@@ -22,12 +24,6 @@
 #endif
 
 enum { NCHORD = OCC_AIRBAG_NCHORD };
-
-/* the larger and the smaller of two numbers that are not NaN (the step refuses poses that are
- * not finite, and its values are finite from them): fmax and fmin are library calls at -O2
- * without -ffinite-math-only, on the bag's path at every step (session 5) */
-static inline double max_of(double a, double b) { return a > b ? a : b; }
-static inline double min_of(double a, double b) { return a < b ? a : b; }
 
 occ_airbag_params occ_airbag_params_default(void) {
   occ_airbag_params p;
@@ -293,7 +289,7 @@ static bool outside(const occ_airbag_params *p, const dome *g, const occ_airbag_
                     const occ_airbag_pose *pose) {
   double c = p->axis_cos, s = p->axis_sin;
   double dx = pose->x - g->cx, dz = pose->z - g->cz;
-  double r = max_of(b->semi_a, b->semi_b);
+  double r = occ_max(b->semi_a, b->semi_b);
   double ua = c * dx - s * dz, va = s * dx + c * dz;
   if (fabs(ua) >= g->sd + r || fabs(va) >= p->semi_height + r) return true;
   return in_front(ua / g->sd, va / p->semi_height, r / g->sd, r / p->semi_height);
@@ -344,7 +340,7 @@ static void body_contact(const occ_airbag_params *p, const dome *g, size_t i,
    * centred at u0 + (Suv / Svv) dv, of half-length sqrt(Suu - Suv^2 / Svv) sqrt(1 - dv^2 / Svv),
    * |dv| <= sqrt(Svv) (the conditional extent of a quadratic form) */
   double Suu = ua * ua + ub * ub, Suv = ua * va + ub * vb, Svv = va * va + vb * vb;
-  double sv = sqrt(Svv), slope = Suv / Svv, hw = sqrt(max_of(0.0, Suu - Suv * Suv / Svv));
+  double sv = sqrt(Svv), slope = Suv / Svv, hw = sqrt(occ_max(0.0, Suu - Suv * Suv / Svv));
   /* the ellipse's own extents: |slope dv + hw h| <= sqrt(Suu) along the axis (Cauchy-Schwarz
    * on (slope sv, hw) . (t, h)), sv across it */
   if (in_front(u0, v0, sqrt(Suu), sv)) return;
@@ -429,8 +425,8 @@ static double available_volume(const occ_airbag_params *p, const occ_airbag_stat
     cap += (p->volume_full - p->volume_folded) * unfold_fraction(u);
   }
   double room = p->volume_full - vi;
-  double v = min_of(cap, room);
-  return max_of(v, 1e-3 * p->volume_folded); /* never squeezed to nothing */
+  double v = occ_min(cap, room);
+  return occ_max(v, 1e-3 * p->volume_folded); /* never squeezed to nothing */
 }
 
 /* ---- state ------------------------------------------------------------------------- */
@@ -574,7 +570,7 @@ static void substep(const occ_airbag_params *p, occ_airbag_state *s, double ta, 
     Vn = Vb;
   } else {
     double Vsoft = Va * pow(pb / p->p_ambient, 1.0 / g); /* p Va^g = p_a Vsoft^g */
-    Vn = min_of(Vb, Vsoft);
+    Vn = occ_min(Vb, Vsoft);
   }
   double U0 = s->U;
   if (Vn != Va) s->U *= pow(Va / Vn, g - 1.0); /* isentropic: U V^(g-1) constant */
@@ -618,7 +614,7 @@ occ_status occ_airbag_step(const occ_airbag_params *p, occ_airbag_state *s, doub
   s->V_avail = available_volume(p, s, t, s->V_intrusion);
   if (!isfinite(s->p) || !isfinite(s->T) || !(s->m > 0))
     return occ_fail(err, OCC_ERR_DIVERGED, "airbag gas: state not finite at t = %g s", t);
-  double pg = max_of(0.0, s->p - p->p_ambient);
+  double pg = occ_max(0.0, s->p - p->p_ambient);
   if (pg > s->peak_gauge) s->peak_gauge = pg;
   double power = 0.0;
   for (size_t i = 0; i < p->nbodies; ++i) {

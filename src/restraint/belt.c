@@ -6,20 +6,13 @@
 #include "occusim/datapath.h"
 #include "occusim/table.h"
 
+#include "../core/minmax.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 static const double MIN_LENGTH = 1e-9; /* m, shortest segment or rest length considered */
-
-/* fmax and fmin without the library call (gcc calls it for the NaN rules): a NaN argument
- * gives the other one, as they do; signed zeros are not ordered (none reach them here) */
-static inline double max_of(double a, double b) {
-  return isnan(a) ? b : (a > b || isnan(b) ? a : b);
-}
-static inline double min_of(double a, double b) {
-  return isnan(a) ? b : (a < b || isnan(b) ? a : b);
-}
 
 /* ---- webbing ----------------------------------------------------------------------- */
 
@@ -196,13 +189,13 @@ static void set_geometry(const occ_belt_params *p, occ_belt_state *s, const doub
     double L = dist3(s->pos[i], s->pos[i + 1]);
     for (int k = 0; k < 3; ++k)
       u[i][k] = L > MIN_LENGTH ? (s->pos[i + 1][k] - s->pos[i][k]) / L : 0.0;
-    s->length[i] = max_of(L, MIN_LENGTH);
+    s->length[i] = occ_max(L, MIN_LENGTH);
   }
   s->wrap[0] = s->wrap[n - 1] = 0.0;
   for (size_t j = 1; j + 1 < n; ++j) {
     const double *a = u[j - 1], *b = u[j];
     double c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    s->wrap[j] = acos(max_of(-1.0, min_of(1.0, c))); /* angle the belt turns through at point j */
+    s->wrap[j] = acos(occ_max(-1.0, occ_min(1.0, c))); /* angle the belt turns through at point j */
   }
 }
 
@@ -679,7 +672,7 @@ occ_status occ_belt_step(const occ_belt_params *p, occ_belt_state *s, const occ_
   }
   chain_solve(&c, x);
   for (size_t i = 0; i < c.m; ++i) {
-    s->rest[i] = max_of(rest_of(&c, i, c.f), MIN_LENGTH);
+    s->rest[i] = occ_max(rest_of(&c, i, c.f), MIN_LENGTH);
     s->seg_load[i] = (unsigned char)c.seg[i][0];
     s->seg_unload[i] = (unsigned char)c.seg[i][1];
   }
@@ -697,7 +690,7 @@ occ_status occ_belt_step(const occ_belt_params *p, occ_belt_state *s, const occ_
   s->coupled_failed += c.coupled_failed;
   /* commit: tensions, hysteresis memory, forces, power */
   for (size_t i = 0; i + 1 < n; ++i) {
-    double rest = max_of(s->rest[i], MIN_LENGTH);
+    double rest = occ_max(s->rest[i], MIN_LENGTH);
     double eps = (s->length[i] - rest) / rest, slope;
     /* occ_webbing_force, with the shift and the look-ups of this step */
     s->tension[i] = force_slope(&p->webbing, eps, s->strain_max[i], c.shift[i], c.seg[i], &slope);
@@ -726,9 +719,9 @@ occ_status occ_belt_step(const occ_belt_params *p, occ_belt_state *s, const occ_
   double total = 0.0;
   for (size_t i = 0; i + 1 < n; ++i) total += s->rest[i];
   s->webbing_total = total;
-  s->peak_shoulder = max_of(s->peak_shoulder, s->tension[p->shoulder_segment]);
-  s->peak_lap = max_of(s->peak_lap, s->tension[p->lap_segment]);
-  s->peak_payout = max_of(s->peak_payout, s->retractor.spool_out);
+  s->peak_shoulder = occ_max(s->peak_shoulder, s->tension[p->shoulder_segment]);
+  s->peak_lap = occ_max(s->peak_lap, s->tension[p->lap_segment]);
+  s->peak_payout = occ_max(s->peak_payout, s->retractor.spool_out);
   for (size_t i = 0; i + 1 < n; ++i)
     if (!isfinite(s->tension[i]))
       return occ_fail(err, OCC_ERR_DIVERGED, "belt segment %zu: tension not finite at t = %g s",
