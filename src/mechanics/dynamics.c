@@ -333,8 +333,9 @@ void occ_mbd_aba(const occ_mbd_model *m, occ_mbd_state *s, const double *tau, do
 }
 
 /* the implicit part F of a linearized load along f at the step's accelerations:
- * F = -h k u - (h c + h^2 k) du, with u = f . v_b and du = f . (a_b - a_bias), u stored when u_out is not NULL (the rank-one
- * term of occ_mbd_loads_add_implicit; docs/mechanics.md, the linearly implicit step) */
+ * F = -h k u - (h c + h^2 k) du, with u = f . v_b and du = f . (a_b - a_bias); u into *u_out
+ * unless NULL (the rank-one term of occ_mbd_loads_add_implicit; docs/mechanics.md, the
+ * linearly implicit step) */
 static double implicit_force(const occ_mbd_state *s, const occ_mbd_linearization *e, double h,
                              double *u_out) {
   const struct occ_mbd_state_internal *in = s->internal;
