@@ -82,11 +82,8 @@ typedef struct occ_restraint_snapshot {
   double belt[OCC_BELT_MAX_POINTS][2];  /* m, belt points, drawing frame (x forward, y up) */
   double bag_fraction;                  /* -, the bag's deployed share of its volume (0: folded) */
   double bag_gauge_kPa;                 /* kPa */
-  double bag_center[2];                 /* m, drawing frame: the centre of the deployed share's
-                                           section (the full section scaled by the cube root of
-                                           bag_fraction, its back on the hub) */
-  double bag_angle;                     /* rad, the depth axis (engine convention) */
-  double bag_semi_depth, bag_semi_height; /* m, the full bag's sagittal section */
+  /* the bag's outline: occ_airbag_outline of occ_restraint_run_airbag_params at the cube
+   * root of bag_fraction (as the figures and the animation draw it) */
 } occ_restraint_snapshot;
 /* snapshot k after the run: 1 when it was taken, else 0 */
 int occ_restraint_run_snapshot(const occ_restraint_run *r, int k, occ_restraint_snapshot *out);

@@ -691,17 +691,6 @@ static void unkeep(const occ_restraint_run *r, const kept_state *k, const double
     out->belt[j][0] = k->belt[j][0], out->belt[j][1] = k->belt[j][1];
   out->bag_fraction = r->bag_index >= 0 ? k->bag : 0;
   out->bag_gauge_kPa = k->gauge;
-  if (r->bag_index >= 0) {
-    /* the section of the deployed share, scaled by its cube root, keeps its back on the hub:
-     * its centre lies (1 - s) semi-depths from the full bag's toward the wheel, along the
-     * depth axis (cos t, sin t) in the drawing frame (build_bag: the axis points from the
-     * driver to the wheel) */
-    double sc = cbrt(out->bag_fraction), back = (1 - sc) * r->bag.semi_depth;
-    out->bag_center[0] = r->bag.center[0] + back * cos(r->bag.axis_angle);
-    out->bag_center[1] = -r->bag.center[1] + back * sin(r->bag.axis_angle);
-    out->bag_angle = r->bag.axis_angle;
-    out->bag_semi_depth = r->bag.semi_depth, out->bag_semi_height = r->bag.semi_height;
-  }
 }
 
 int occ_restraint_run_snapshot(const occ_restraint_run *r, int k, occ_restraint_snapshot *out) {
