@@ -58,7 +58,8 @@ static const char help[] =
     "slider, docs/report.md). Restraint keys: restraint.belt,\n"
     "restraint.airbag (on/off), restraint.load_limit_N, restraint.pretensioner_fire_ms,\n"
     "restraint.pretensioner_stroke_mm, restraint.airbag_fire_ms (ms after the crash onset),\n"
-    "restraint.vent_cd, restraint.motor_file (a motorized tensioner's force table); the\n"
+    "restraint.vent_cd, restraint.airbag_bulge and restraint.airbag_bulge_max (the bag's\n"
+    "bulge, off by default), restraint.motor_file (a motorized tensioner's force table); the\n"
     "crash onset is pulse.braking_ms after the start.\n"
     "With muscles on (occupant.bracing > 0, occupant.activation_file, or muscles=on) the\n"
     "hands grip the wheel, the right foot brakes, summary.json's foot_pedal_N and\n"
@@ -135,16 +136,6 @@ static void restraint_json(cJSON *j, const occ_scenario *sc, const occ_run_resul
     cli_injury_add_json(inj, &rep, &model, &o);
   }
   occ_injury_model_free(&model);
-}
-
-/* the summary's belt_solver counts that call for a warning: *unconverged and *active_limit
- * (0 without a belt) */
-static void belt_solver_faults(const cJSON *summary, double *unconverged, double *active_limit) {
-  const cJSON *bs = cJSON_GetObjectItemCaseSensitive(summary, "belt_solver");
-  const cJSON *u = cJSON_GetObjectItemCaseSensitive(bs, "unconverged");
-  const cJSON *a = cJSON_GetObjectItemCaseSensitive(bs, "active_limit");
-  *unconverged = cJSON_IsNumber(u) ? u->valuedouble : 0;
-  *active_limit = cJSON_IsNumber(a) ? a->valuedouble : 0;
 }
 
 static cJSON *summary_json(const occ_scenario *sc, const occ_run_result *r, double wall) {
@@ -260,12 +251,10 @@ static int run_run(int argc, char **argv) {
                            .human = true, .cfc = 0};
     ws = cli_write_channels(&r.channels, &co, &werr);
   }
-  double unconverged = 0, active_limit = 0; /* the summary's belt_solver faults */
   if (ws == OCC_OK) {
     cJSON *j = summary_json(&sc, &r, wall);
     restraint_json(j, &sc, &r, rr);
     ws = cli_write_json_in(j, out, "summary.json", &werr);
-    belt_solver_faults(j, &unconverged, &active_limit);
     cJSON_Delete(j);
   }
   if (ws == OCC_OK && have_channels && figure)
@@ -276,6 +265,9 @@ static int run_run(int argc, char **argv) {
                            .channels_source = formats & CLI_FORMAT_CSV ? "channels.csv" : "mme/"};
   if (ws == OCC_OK && have_channels) ws = cli_report_write(out, &ro, &werr);
   occ_run_result_free(&r);
+  /* the belt solver's counts that call for a warning (0 without a belt) */
+  occ_restraint_summary rsum = occ_restraint_run_summary(rr);
+  long unconverged = rsum.belt_unconverged, active_limit = rsum.belt_active_limit;
   occ_restraint_run_free(rr);
   if (ws != OCC_OK) return cli_fail_status(ws, &werr);
   if (st == OCC_ERR_DIVERGED) return cli_fail_status(st, &err);
@@ -283,8 +275,8 @@ static int run_run(int argc, char **argv) {
    * unsettled: one warning line (the library never prints; the exit code stays 0) */
   if (unconverged > 0 || active_limit > 0)
     fprintf(stderr,
-            "occusim run: warning: the belt's balance was left unconverged in %.0f webbing "
-            "solves and its stick/slip set unsettled at the 40-pass limit in %.0f "
+            "occusim run: warning: the belt's balance was left unconverged in %ld webbing "
+            "solves and its stick/slip set unsettled at the 40-pass limit in %ld "
             "(summary.json belt_solver; docs/restraints.md section 2)\n",
             unconverged, active_limit);
   return EXIT_OK;
