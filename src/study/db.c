@@ -54,6 +54,22 @@ static void plan_columns(occ_study_db *db, const occ_study_problem *p) {
   }
 }
 
+/* the belt solver's columns (occ_eval_result's belt_* counts, NULL without a belt; added to
+ * an older database by add_belt_columns), in the order of every statement that names them */
+static const char *const BELT_COLUMNS[] = {"belt_active_limit", "belt_unconverged",
+                                           "belt_coupled_ok", "belt_coupled_failed"};
+enum { NBELT_COLUMNS = sizeof BELT_COLUMNS / sizeof BELT_COLUMNS[0] };
+
+/* the belt columns, each as sep NAME suffix */
+static bool append_belt_columns(char *buf, size_t size, size_t *len, const char *sep,
+                                const char *suffix) {
+  bool ok = true;
+  for (size_t k = 0; k < NBELT_COLUMNS && ok; ++k)
+    ok = append(buf, size, len, sep) && append(buf, size, len, BELT_COLUMNS[k]) &&
+         append(buf, size, len, suffix);
+  return ok;
+}
+
 static occ_status exec(occ_study_db *db, const char *sql, occ_error *err) {
   char *msg = NULL;
   if (sqlite3_exec(db->sql, sql, NULL, NULL, &msg) != SQLITE_OK) {
@@ -84,9 +100,9 @@ static occ_status create_tables(occ_study_db *db, const occ_study_problem *p,
                     "  message TEXT NOT NULL,\n  wall_time_s REAL NOT NULL,\n"
                     "  seed INTEGER NOT NULL,\n  method TEXT NOT NULL,\n"
                     "  generation INTEGER NOT NULL,\n  round INTEGER NOT NULL,\n"
-                    "  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')),\n"
-                    "  belt_active_limit INTEGER,\n  belt_unconverged INTEGER,\n"
-                    "  belt_coupled_ok INTEGER,\n  belt_coupled_failed INTEGER);\n");
+                    "  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now'))");
+  ok = ok && append_belt_columns(sql, sizeof sql, &len, ",\n  ", " INTEGER") &&
+       append(sql, sizeof sql, &len, ");\n");
   if (!ok) return occ_fail(err, OCC_ERR_INVALID, "%s: too many columns for the study table", db->path);
   occ_status s = exec(db, sql, err);
   if (s != OCC_OK) return s;
@@ -141,9 +157,9 @@ static occ_status load_rows(occ_study_db *db, const occ_study_problem *p, occ_st
   bool ok = append(sql, sizeof sql, &len, "SELECT id");
   ok = ok && append_design_columns(sql, sizeof sql, &len, db, p);
   ok = ok && append(sql, sizeof sql, &len,
-                    ", status, message, wall_time_s, method, generation, round"
-                    ", belt_active_limit, belt_unconverged, belt_coupled_ok, belt_coupled_failed"
-                    " FROM evaluations ORDER BY id");
+                    ", status, message, wall_time_s, method, generation, round");
+  ok = ok && append_belt_columns(sql, sizeof sql, &len, ", ", "") &&
+       append(sql, sizeof sql, &len, " FROM evaluations ORDER BY id");
   if (!ok) return occ_fail(err, OCC_ERR_INVALID, "%s: too many columns", db->path);
   sqlite3_stmt *st = NULL;
   if (sqlite3_prepare_v2(db->sql, sql, -1, &st, NULL) != SQLITE_OK)
@@ -191,10 +207,9 @@ static occ_status load_rows(occ_study_db *db, const occ_study_problem *p, occ_st
     r->generation = sqlite3_column_int(st, c++);
     r->round = sqlite3_column_int(st, c++);
     r->result.has_belt_solver = sqlite3_column_type(st, c) != SQLITE_NULL;
-    r->result.belt_active_limit = (long)sqlite3_column_int64(st, c++);
-    r->result.belt_unconverged = (long)sqlite3_column_int64(st, c++);
-    r->result.belt_coupled_ok = (long)sqlite3_column_int64(st, c++);
-    r->result.belt_coupled_failed = (long)sqlite3_column_int64(st, c++);
+    long *belt[NBELT_COLUMNS] = {&r->result.belt_active_limit, &r->result.belt_unconverged,
+                                 &r->result.belt_coupled_ok, &r->result.belt_coupled_failed};
+    for (size_t k = 0; k < NBELT_COLUMNS; ++k) *belt[k] = (long)sqlite3_column_int64(st, c++);
     if ((size_t)id > n) n = (size_t)id;
   }
   if (s == OCC_OK && rc != SQLITE_DONE) s = sql_fail(db, err, "reading the evaluations");
@@ -211,32 +226,33 @@ static occ_status load_rows(occ_study_db *db, const occ_study_problem *p, occ_st
 /* a database written before the belt solver's columns (session 5) gets them, NULL in its rows */
 static occ_status add_belt_columns(occ_study_db *db, occ_error *err) {
   sqlite3_stmt *st = NULL;
-  if (sqlite3_prepare_v2(db->sql, "SELECT count(*) FROM pragma_table_info('evaluations') "
-                         "WHERE name='belt_active_limit'", -1, &st, NULL) != SQLITE_OK)
+  char sql[1024];
+  snprintf(sql, sizeof sql, "SELECT count(*) FROM pragma_table_info('evaluations') WHERE name='%s'",
+           BELT_COLUMNS[0]);
+  if (sqlite3_prepare_v2(db->sql, sql, -1, &st, NULL) != SQLITE_OK)
     return sql_fail(db, err, "reading the evaluations' columns");
   bool have = sqlite3_step(st) == SQLITE_ROW && sqlite3_column_int(st, 0) > 0;
   sqlite3_finalize(st);
   if (have) return OCC_OK;
-  return exec(db,
-              "BEGIN;\n"
-              "ALTER TABLE evaluations ADD COLUMN belt_active_limit INTEGER;\n"
-              "ALTER TABLE evaluations ADD COLUMN belt_unconverged INTEGER;\n"
-              "ALTER TABLE evaluations ADD COLUMN belt_coupled_ok INTEGER;\n"
-              "ALTER TABLE evaluations ADD COLUMN belt_coupled_failed INTEGER;\n"
-              "COMMIT;",
-              err);
+  size_t len = 0;
+  bool ok = append(sql, sizeof sql, &len, "BEGIN;") &&
+            append_belt_columns(sql, sizeof sql, &len, "\nALTER TABLE evaluations ADD COLUMN ",
+                                " INTEGER;") &&
+            append(sql, sizeof sql, &len, "\nCOMMIT;");
+  if (!ok) return occ_fail(err, OCC_ERR_INTERNAL, "%s: adding the belt columns", db->path);
+  return exec(db, sql, err);
 }
 
 static occ_status prepare_insert(occ_study_db *db, const occ_study_problem *p, occ_error *err) {
   char sql[16384];
   size_t len = 0;
   bool ok = append(sql, sizeof sql, &len, "INSERT INTO evaluations(id");
-  size_t ncols = 1 + p->n_vars + db->n_quantities + 9 + 4;
+  size_t ncols = 1 + p->n_vars + db->n_quantities + 9 + NBELT_COLUMNS;
   ok = ok && append_design_columns(sql, sizeof sql, &len, db, p);
   ok = ok && append(sql, sizeof sql, &len,
-                    ", violation, status, message, wall_time_s, seed, method, generation, round"
-                    ", belt_active_limit, belt_unconverged, belt_coupled_ok, belt_coupled_failed"
-                    ") VALUES (?");
+                    ", violation, status, message, wall_time_s, seed, method, generation, round");
+  ok = ok && append_belt_columns(sql, sizeof sql, &len, ", ", "") &&
+       append(sql, sizeof sql, &len, ") VALUES (?");
   for (size_t c = 1; c + 1 < ncols && ok; ++c) ok = append(sql, sizeof sql, &len, ", ?");
   ok = ok && append(sql, sizeof sql, &len, ")");
   if (!ok) return occ_fail(err, OCC_ERR_INVALID, "%s: too many columns", db->path);
@@ -361,9 +377,9 @@ occ_status occ_study_db_insert(occ_study_db *db, const occ_study_problem *p,
   sqlite3_bind_text(st, c++, occ_study_method_name(r->method), -1, SQLITE_STATIC);
   sqlite3_bind_int(st, c++, r->generation);
   sqlite3_bind_int(st, c++, r->round);
-  const long belt[4] = {r->result.belt_active_limit, r->result.belt_unconverged,
-                        r->result.belt_coupled_ok, r->result.belt_coupled_failed};
-  for (int k = 0; k < 4; ++k) {
+  const long belt[NBELT_COLUMNS] = {r->result.belt_active_limit, r->result.belt_unconverged,
+                                    r->result.belt_coupled_ok, r->result.belt_coupled_failed};
+  for (size_t k = 0; k < NBELT_COLUMNS; ++k) {
     if (r->result.has_belt_solver) sqlite3_bind_int64(st, c++, (sqlite3_int64)belt[k]);
     else sqlite3_bind_null(st, c++);
   }
