@@ -280,10 +280,6 @@ typedef struct occ_muscle_segment_map {
 } occ_muscle_segment_map;
 
 enum { OCC_MUSCLE_SIDES = 2, OCC_MUSCLE_MAX = OCC_MG_COUNT * OCC_MUSCLE_SIDES };
-/* the muscle element's commit cache holds the kinematics of models of up to this many bodies
- * (a larger model computes every evaluation), its time and aux values */
-enum { OCC_MUSCLE_CACHE_BODIES = 48,
-       OCC_MUSCLE_CACHE_KEY = 7 * OCC_MUSCLE_CACHE_BODIES + 1 + 2 * OCC_MUSCLE_MAX };
 
 /* the segments of both sides (0 left, 1 right); the pelvis and thorax maps of the two sides
  * name the same body with that side's hip or shoulder as the reference point */
@@ -433,8 +429,12 @@ typedef struct occ_muscle_element {
    * filled by the commit) */
   struct occ_muscle_element_cache {
     bool valid;                       /* the rest holds a commit's (else: compute) */
-    double key[OCC_MUSCLE_CACHE_KEY]; /* xpos (2), xcs (2), cvel (3) of every body [m, -,
-                                         rad/s, m/s], the time [s], the aux values */
+    /* the key: the state and its kinematics epoch (occ_mbd_kinematics_epoch: the poses and
+     * velocities the paths read), the time (the excitations) and the aux values */
+    const occ_mbd_state *kstate;
+    unsigned long kepoch;
+    double time;                      /* [s] */
+    double aux[2 * OCC_MUSCLE_MAX];   /* the aux values (activations, fibre lengths) */
     double aux_dot[2 * OCC_MUSCLE_MAX];                  /* the rates of the aux values */
     bool apply[OCC_MUSCLE_MAX];                          /* the muscle pulls (enabled, T > 0) */
     double pos[OCC_MUSCLE_MAX][OCC_MUSCLE_MAX_POINTS][2]; /* [m] its points (vehicle frame) */

@@ -62,37 +62,34 @@ static double tension_of(const occ_muscle_element *el, int k, double a, double L
 }
 
 /* the commit cache's key: what an evaluation reads of the state (the bodies' poses and
- * velocities through the path points, the time through the excitation) and the aux values;
- * false when the model is too large for it */
-static bool cache_key(const occ_muscle_element *el, const occ_mbd_model *mm,
-                      const occ_mbd_state *s, const double *aux, double *key, size_t *n) {
-  size_t nb = (size_t)mm->nbody, na = (size_t)el->base.naux;
-  if (nb > OCC_MUSCLE_CACHE_BODIES) return false;
-  memcpy(key, s->xpos, 2 * nb * sizeof *key);
-  memcpy(key + 2 * nb, s->xcs, 2 * nb * sizeof *key);
-  memcpy(key + 4 * nb, s->cvel, 3 * nb * sizeof *key);
-  key[7 * nb] = occ_mbd_time(s);
-  if (na) memcpy(key + 7 * nb + 1, aux, na * sizeof *key);
-  *n = 7 * nb + 1 + na;
-  return true;
+ * velocities through the path points: the kinematics epoch of s; the time through the
+ * excitation) and the aux values */
+static void cache_key(struct occ_muscle_element_cache *c, const occ_muscle_element *el,
+                      const occ_mbd_state *s, const double *aux) {
+  size_t na = (size_t)el->base.naux;
+  c->kstate = s;
+  c->kepoch = occ_mbd_kinematics_epoch(s);
+  c->time = occ_mbd_time(s);
+  if (na) memcpy(c->aux, aux, na * sizeof *aux);
 }
 
 /* the cache holds the commit of exactly this state and aux (bit for bit) */
-static bool cache_matches(const occ_muscle_element *el, const occ_mbd_model *mm,
-                          const occ_mbd_state *s, const double *aux) {
-  if (!el->cache.valid) return false;
-  double key[OCC_MUSCLE_CACHE_KEY];
-  size_t n = 0;
-  return cache_key(el, mm, s, aux, key, &n) &&
-         memcmp(key, el->cache.key, n * sizeof *key) == 0;
+static bool cache_matches(const occ_muscle_element *el, const occ_mbd_state *s,
+                          const double *aux) {
+  const struct occ_muscle_element_cache *c = &el->cache;
+  size_t na = (size_t)el->base.naux;
+  double t = occ_mbd_time(s);
+  return c->valid && c->kstate == s && c->kepoch == occ_mbd_kinematics_epoch(s) &&
+         memcmp(&t, &c->time, sizeof t) == 0 &&
+         (na == 0 || memcmp(aux, c->aux, na * sizeof *aux) == 0);
 }
 
 static int muscle_eval(occ_mbd_force *e, const occ_mbd_model *mm, const occ_mbd_state *s,
                        const double *aux, double *aux_dot, occ_mbd_loads *l, occ_error *err) {
-  (void)err;
+  (void)mm, (void)err;
   occ_muscle_element *el = (occ_muscle_element *)e;
   const occ_muscle_set *set = el->set;
-  if (cache_matches(el, mm, s, aux)) {
+  if (cache_matches(el, s, aux)) {
     /* the commit's rates and loads, added in the order the loop below adds them */
     const struct occ_muscle_element_cache *c = &el->cache;
     if (el->base.naux) memcpy(aux_dot, c->aux_dot, (size_t)el->base.naux * sizeof *aux_dot);
@@ -138,15 +135,15 @@ static int muscle_eval(occ_mbd_force *e, const occ_mbd_model *mm, const occ_mbd_
  * on the same numbers (the rates of the aux values, each pulling muscle's point forces) */
 static int muscle_commit(occ_mbd_force *e, const occ_mbd_model *mm, const occ_mbd_state *s,
                          double *aux, occ_error *err) {
-  (void)err;
+  (void)mm, (void)err;
   occ_muscle_element *el = (occ_muscle_element *)e;
   const occ_muscle_set *set = el->set;
   struct occ_muscle_element_cache *c = &el->cache;
   double t = occ_mbd_time(s);
   int na = naux_act(el);
-  size_t nkey = 0;
   c->valid = false;
-  bool keep = cache_key(el, mm, s, aux, c->key, &nkey);
+  cache_key(c, el, s, aux);
+  bool keep = true;
   for (int k = 0; k < set->n; k++) {
     const occ_muscle *m = &set->m[k];
     double u = occ_muscle_element_excitation(el, k, t);
@@ -250,7 +247,7 @@ double occ_muscle_element_joint_moment(const occ_muscle_element *el, const occ_m
    * state this call does not see) the commit's paths and tensions: the same operations on
    * the same numbers as below (its tension is occ_muscle_element_tension's at that state) */
   const struct occ_muscle_element_cache *c = &el->cache;
-  bool kept = el->base.naux == 0 && cache_matches(el, m, s, NULL);
+  bool kept = el->base.naux == 0 && cache_matches(el, s, NULL);
   double total = 0.0;
   for (int k = 0; k < set->n; k++) {
     const occ_muscle *mu = &set->m[k];
